@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+
+#include "legs.h"
+#include "settings.h"
+
+// What a gaitlab-cli command line asks for, parsed and validated. Parsing never exits or
+// prints, so the parser can be tested and fuzzed on its own.
+struct CliArguments
+{
+    QString command; // learn, walk, bench, sweep
+    gaitlab::Method method = gaitlab::Method::Plm;
+    double dphi = 2.0 * gaitlab::kPi / 3.0;
+    std::uint64_t seed = 1;
+    std::int64_t iterations = 20000;
+    gaitlab::Settings settings;
+    QString tracePath;
+    std::int64_t every = 1;
+    double seconds = 30.0;
+    std::int64_t cpgs = 64;
+    int threads = 1;
+    // sweep
+    double dphiFrom = 0.0, dphiTo = 0.0, dphiStep = 0.0;
+    std::uint64_t seedFrom = 1, seedTo = 1;
+    // walk
+    double stepLength = 0.0; // 0: the world's default
+    QStringList disabledLegs;
+    bool idealPhases = false;
+};
+
+struct CliParseResult
+{
+    std::optional<CliArguments> arguments;
+    QString error;    // set when arguments is empty and the input was bad
+    QString helpText; // set for --help
+};
+
+// arguments excludes the program name.
+CliParseResult parseCliArguments(const QStringList &arguments);

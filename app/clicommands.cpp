@@ -1,0 +1,140 @@
+#include "clicommands.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <chrono>
+#include <numeric>
+
+#include "learner.h"
+#include "statecsv.h"
+
+using namespace gaitlab;
+
+namespace {
+
+// Progress on stderr in tenths, only for runs long enough to need it.
+class Progress
+{
+public:
+    Progress(QTextStream &err, std::int64_t total) : m_err(err), m_total(total) {}
+    void update(std::int64_t done)
+    {
+        if (m_total < 1'000'000)
+            return;
+        const std::int64_t tenth = done * 10 / m_total;
+        if (tenth > m_lastTenth) {
+            m_lastTenth = tenth;
+            m_err << "progress: " << tenth * 10 << "% (" << done << "/" << m_total << ")\n";
+            m_err.flush();
+        }
+    }
+
+private:
+    QTextStream &m_err;
+    std::int64_t m_total;
+    std::int64_t m_lastTenth = 0;
+};
+
+QJsonObject learnReport(const CliArguments &args, const Learner &learner)
+{
+    const GaitMeasurement gait = learner.measureGait();
+    const LearnerState &state = learner.state();
+    QJsonObject report{{"method", methodName(args.method)},
+                       {"dphi", args.dphi},
+                       {"seed", static_cast<qint64>(args.seed)},
+                       {"iterations", static_cast<qint64>(learner.iteration())},
+                       {"period", gait.period},
+                       {"gait_error", gait.gaitError},
+                       {"gait_error_mirrored", gait.mirroredError},
+                       {"correct", gait.correct},
+                       {"mirrored", gait.mirrored}};
+    if (args.method == Method::Plm) {
+        report["a"] = state.a;
+        report["started"] = state.started;
+    }
+    QJsonArray legs;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        QJsonObject row{{"leg", leg + 1},
+                        {"phase", gait.phase[leg]},
+                        {"target", gait.target[leg]},
+                        {"amplitude", gait.amplitude[leg]}};
+        if (args.method == Method::Plm)
+            row["m"] = state.m[leg];
+        legs.append(row);
+    }
+    report["legs"] = legs;
+    if (const auto &divergence = learner.divergence())
+        report["diverged"] = QJsonObject{{"quantity", QString::fromStdString(divergence->quantity)},
+                                         {"iteration", static_cast<qint64>(divergence->iteration)}};
+    return report;
+}
+
+} // namespace
+
+int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
+{
+    Learner learner(args.method, args.settings, args.dphi, args.seed);
+    QSaveFile trace(args.tracePath);
+    QTextStream traceOut;
+    if (!args.tracePath.isEmpty()) {
+        if (!trace.open(QIODevice::WriteOnly | QIODevice::Text)) {
+            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
+                << "\n";
+            return CliBadArguments;
+        }
+        traceOut.setDevice(&trace);
+        traceOut << QString::fromStdString(stateCsvHeader()) << "\n";
+        traceOut << QString::fromStdString(stateCsvRow(learner.state())) << "\n";
+    }
+    Progress progress(err, args.iterations);
+    const std::int64_t chunk = args.tracePath.isEmpty() ? 10000 : args.every;
+    while (learner.iteration() < args.iterations && !learner.divergence()) {
+        const std::int64_t n = std::min(chunk, args.iterations - learner.iteration());
+        learner.step(n);
+        if (!args.tracePath.isEmpty() && learner.iteration() % args.every == 0 &&
+            !learner.divergence())
+            traceOut << QString::fromStdString(stateCsvRow(learner.state())) << "\n";
+        progress.update(learner.iteration());
+    }
+    if (!args.tracePath.isEmpty()) {
+        traceOut.flush();
+        if (!trace.commit()) {
+            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
+                << "\n";
+            return CliInternalError;
+        }
+    }
+    out << QJsonDocument(learnReport(args, learner)).toJson(QJsonDocument::Indented);
+    if (const auto &divergence = learner.divergence()) {
+        err << "error: " << QString::fromStdString(divergence->quantity)
+            << " became non-finite at iteration " << divergence->iteration
+            << "; the last finite state was kept (try a smaller dt)\n";
+        return CliDiverged;
+    }
+    return CliOk;
+}
+
+int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
+{
+    auto batch = LearnerBatch::create(args.method, static_cast<std::size_t>(args.cpgs),
+                                      args.settings, args.dphi);
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(args.cpgs));
+    std::iota(seeds.begin(), seeds.end(), args.seed);
+    batch->reset(seeds);
+    const auto start = std::chrono::steady_clock::now();
+    batch->run(args.iterations);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double steps = static_cast<double>(args.cpgs) * static_cast<double>(args.iterations);
+    const QJsonObject report{{"method", methodName(args.method)},
+                             {"seconds", seconds},
+                             {"ns_per_cpg_step", steps > 0 ? seconds * 1e9 / steps : 0.0},
+                             {"cpgs", static_cast<qint64>(args.cpgs)},
+                             {"iterations", static_cast<qint64>(args.iterations)},
+                             {"threads", args.threads}};
+    out << QJsonDocument(report).toJson(QJsonDocument::Indented);
+    return CliOk;
+}

@@ -1,0 +1,49 @@
+// PLM weights on the limit cycle (Eq. 49-50): w_i is pulled towards y while the estimated
+// phase passes m_i, so each w_i settles at the point of the cycle with phase m_i. Gated off
+// until phase learning has started (E6): before that phi_hat means nothing.
+
+#include <cmath>
+
+#include "circular.h"
+#include "fastexp.h"
+#include "phaselearnerbatch.h"
+
+namespace gaitlab {
+
+void stepCycleWeights(LaneBuffer &lanes, const Settings &settings)
+{
+    using B = PhaseLearnerBatch;
+    const std::size_t n = lanes.lanes();
+    const double dt = settings.dt;
+    const double *__restrict p = lanes.cur(B::kP);
+    const double *__restrict started = lanes.cur(B::kStarted);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        const double *__restrict m = lanes.cur(B::kM + leg);
+        const double *__restrict y0 = lanes.cur(B::kY + 0);
+        const double *__restrict y1 = lanes.cur(B::kY + 1);
+        const double *__restrict y2 = lanes.cur(B::kY + 2);
+        const double *__restrict y3 = lanes.cur(B::kY + 3);
+        const double *__restrict w0 = lanes.cur(B::wComponent(leg, 0));
+        const double *__restrict w1 = lanes.cur(B::wComponent(leg, 1));
+        const double *__restrict w2 = lanes.cur(B::wComponent(leg, 2));
+        const double *__restrict w3 = lanes.cur(B::wComponent(leg, 3));
+        double *__restrict wn0 = lanes.next(B::wComponent(leg, 0));
+        double *__restrict wn1 = lanes.next(B::wComponent(leg, 1));
+        double *__restrict wn2 = lanes.next(B::wComponent(leg, 2));
+        double *__restrict wn3 = lanes.next(B::wComponent(leg, 3));
+        for (std::size_t i = 0; i < n; ++i) {
+            // phi_hat = 2 pi (1 - p); p in [-1, 1] keeps it within (-2pi, 4pi): one fold.
+            double phiHat = kTwoPi * (1.0 - p[i]);
+            phiHat = phiHat - kTwoPi * std::floor(phiHat * (1.0 / kTwoPi));
+            const double offset = circularDifference(m[i] - phiHat);
+            const double gate = started[i] * deterministicExp(-settings.epsPhase * offset * offset);
+            const double k = dt * gate;
+            wn0[i] = w0[i] + k * (y0[i] - w0[i]);
+            wn1[i] = w1[i] + k * (y1[i] - w1[i]);
+            wn2[i] = w2[i] + k * (y2[i] - w2[i]);
+            wn3[i] = w3[i] + k * (y3[i] - w3[i]);
+        }
+    }
+}
+
+} // namespace gaitlab

@@ -1,0 +1,111 @@
+#include "learner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gaitlab {
+
+Learner::Learner(Method method, const Settings &settings, double dphi, std::uint64_t seed)
+    : m_seed(seed)
+{
+    if (const auto error = validate(settings))
+        throw std::invalid_argument(*error);
+    if (const auto error = validateDphi(dphi))
+        throw std::invalid_argument(*error);
+    m_batch = LearnerBatch::create(method, 1, settings, dphi);
+    reset(seed);
+}
+
+std::optional<std::string> Learner::setSettings(const Settings &settings)
+{
+    if (auto error = validate(settings))
+        return error;
+    m_batch->setSettings(settings);
+    m_stateDirty = true;
+    return std::nullopt;
+}
+
+std::optional<std::string> Learner::setDphi(double dphi)
+{
+    if (auto error = validateDphi(dphi))
+        return error;
+    m_batch->setDphi(dphi);
+    return std::nullopt;
+}
+
+void Learner::reset(std::uint64_t seed)
+{
+    m_seed = seed;
+    m_batch->reset({seed});
+    m_period.reset();
+    const Vec4 y = m_batch->cpgState(0);
+    m_period.feed(y[0] - y[1], 0.0);
+    m_stateDirty = true;
+}
+
+std::int64_t Learner::step(std::int64_t n)
+{
+    std::int64_t done = 0;
+    for (; done < n && !divergence(); ++done) {
+        m_batch->step();
+        const Vec4 y = m_batch->cpgState(0);
+        m_period.feed(y[0] - y[1], m_batch->time());
+    }
+    m_stateDirty = true;
+    return done;
+}
+
+const LearnerState &Learner::state() const
+{
+    if (m_stateDirty) {
+        m_state = m_batch->instanceState(0);
+        m_stateDirty = false;
+    }
+    return m_state;
+}
+
+double Learner::learnedPeriod() const
+{
+    const LearnerState &s = state();
+    if (s.method == Method::Plm && s.started && s.a < 0.0)
+        return -1.0 / s.a;
+    return cpgPeriod();
+}
+
+GaitMeasurement Learner::measureGait() const
+{
+    return gaitlab::measureGait(m_batch->cpgState(0), m_batch->legWeights(0), settings(), dphi());
+}
+
+void Learner::perturbCpg(const Vec4 &kick)
+{
+    m_batch->perturbCpg(0, kick);
+    m_stateDirty = true;
+}
+
+std::optional<std::string> Learner::restore(const LearnerState &state)
+{
+    if (state.method != method())
+        return std::string("the state is of method ") + methodName(state.method) +
+               ", the learner of " + methodName(method());
+    const auto finite = [](const auto &values) {
+        for (double v : values)
+            if (!std::isfinite(v))
+                return false;
+        return true;
+    };
+    bool ok = finite(state.y) && finite(state.eps) && finite(state.m) && finite(state.wSig) &&
+              std::isfinite(state.epsSig) && std::isfinite(state.s) &&
+              std::isfinite(state.sPrev) && std::isfinite(state.sPrev2) &&
+              std::isfinite(state.p) && std::isfinite(state.a) && state.iteration >= 0;
+    for (const Vec4 &w : state.w)
+        ok = ok && finite(w);
+    if (!ok)
+        return std::string("the state holds a non-finite or negative value");
+    m_batch->setInstanceState(0, state);
+    m_period.reset();
+    m_stateDirty = true;
+    return std::nullopt;
+}
+
+} // namespace gaitlab

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gaitreadout.h"
+#include "learnerbatch.h"
+#include "perioddetector.h"
+
+namespace gaitlab {
+
+// One CPG with one learner, the object a view or the CLI drives: validated settings and
+// dphi that can change between steps, the state after each step, the measured CPG period,
+// and a divergence report. Internally a LearnerBatch of one instance.
+class Learner
+{
+public:
+    Learner(Method method, const Settings &settings, double dphi, std::uint64_t seed);
+
+    Method method() const { return m_batch->method(); }
+    const Settings &settings() const { return m_batch->settings(); }
+    double dphi() const { return m_batch->dphi(); }
+    std::uint64_t seed() const { return m_seed; }
+
+    // Refused input changes nothing and returns the reason.
+    std::optional<std::string> setSettings(const Settings &settings);
+    std::optional<std::string> setDphi(double dphi);
+
+    void reset(std::uint64_t seed);
+    void reset() { reset(m_seed); }
+
+    // Steps up to n iterations; stops early (returning the count done) once diverged.
+    std::int64_t step(std::int64_t n = 1);
+
+    const LearnerState &state() const;
+    std::int64_t iteration() const { return m_batch->iteration(); }
+    const std::optional<Divergence> &divergence() const { return m_batch->divergence(0); }
+
+    // The CPG period measured on the running oscillator (0 until two cycles have passed).
+    double cpgPeriod() const { return m_period.period(); }
+    // The period the learner itself believes: PLM -1/a once started, else the CPG's.
+    double learnedPeriod() const;
+
+    GaitMeasurement measureGait() const;
+
+    void perturbCpg(const Vec4 &kick);
+    // Restores a full state (a session file); the state is validated to be finite first.
+    std::optional<std::string> restore(const LearnerState &state);
+
+private:
+    std::unique_ptr<LearnerBatch> m_batch;
+    std::uint64_t m_seed = 0;
+    PeriodDetector m_period;
+    mutable LearnerState m_state;
+    mutable bool m_stateDirty = true;
+};
+
+} // namespace gaitlab

@@ -1,0 +1,55 @@
+#pragma once
+
+#include "learnerbatch.h"
+
+namespace gaitlab {
+
+// The phase-learning method (PLM, thesis §3.2) in three parts, each its own kernel:
+//  - the weights within the phase m_i (phaseweights.cpp, Eq. 30-38),
+//  - the training signal w_sig with the phase learner p(t), a (trainingsignal.cpp, Eq. 39-48),
+//  - the weights on the limit cycle w_i (cycleweights.cpp, Eq. 49-50).
+class PhaseLearnerBatch : public LearnerBatch
+{
+public:
+    // Lane components after the shared y and w_i.
+    static constexpr int kM = kSharedComponents;
+    static constexpr int kWSig = kM + kLegCount;
+    static constexpr int kEpsSig = kWSig + kCpgDim;
+    static constexpr int kP = kEpsSig + 1;
+    static constexpr int kA = kP + 1;
+    static constexpr int kStarted = kA + 1;
+    static constexpr int kResets = kStarted + 1;
+    static constexpr int kS = kResets + 1;
+    static constexpr int kSPrev = kS + 1;
+    static constexpr int kSPrev2 = kSPrev + 1;
+    static constexpr int kComponents = kSPrev2 + 1;
+    using LearnerBatch::kW;
+    using LearnerBatch::kY;
+    using LearnerBatch::wComponent;
+
+    PhaseLearnerBatch(std::size_t instances, const Settings &settings, double dphi);
+
+protected:
+    void computeNext() override;
+    void initialiseLane(std::size_t lane, SeededRandom &random) override;
+    void gatherLane(std::size_t lane, LearnerState &state) const override;
+    void scatterLane(std::size_t lane, const LearnerState &state) override;
+    const char *componentName(int component) const override;
+};
+
+// The three PLM kernels. Each reads lanes.cur() and writes its own components of next().
+void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi);
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time);
+void stepCycleWeights(LaneBuffer &lanes, const Settings &settings);
+
+// Training-signal helpers shared by the kernel and the state readout.
+inline double signalGate(double s, const Settings &settings)
+{
+    const double x = (s - settings.sigThreshold) * settings.sigGain;
+    return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+}
+
+// phi_hat = 2 pi (1 - p) mod 2 pi (Eq. 48).
+double estimatedPhase(double p);
+
+} // namespace gaitlab

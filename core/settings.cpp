@@ -1,0 +1,157 @@
+#include "settings.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "legs.h"
+
+namespace gaitlab {
+
+const char *methodName(Method method) { return method == Method::Plm ? "plm" : "snm"; }
+
+std::optional<Method> parseMethod(const std::string &text)
+{
+    if (text == "plm" || text == "PLM")
+        return Method::Plm;
+    if (text == "snm" || text == "SNM")
+        return Method::Snm;
+    return std::nullopt;
+}
+
+const std::vector<ParameterInfo> &parameterTable()
+{
+    static const std::vector<ParameterInfo> table{
+        {"dt", &Settings::dt, 1e-4, 0.5, "CPG", "Euler step, t = iteration·dt",
+         "integration step of every equation"},
+        {"tau", &Settings::tau, 0.01, 10.0, "CPG", "Eq. 1-2: τ v' = h(u) − v",
+         "adaptation time constant"},
+        {"gamma", &Settings::gamma, 0.01, 10.0, "CPG", "Eq. 3-4: γ u' = −u − α h(u') − β v + 1",
+         "membrane time constant"},
+        {"alpha", &Settings::alpha, 0.0, 10.0, "CPG", "Eq. 3-4: mutual inhibition α",
+         "strength of mutual inhibition"},
+        {"beta", &Settings::beta, 0.0, 10.0, "CPG", "Eq. 3-4: self inhibition β",
+         "strength of adaptation"},
+        {"cpg_noise", &Settings::cpgNoise, 0.0, 0.5, "CPG", "y(0) = (0.1, 0, 0, 0) + U(−n, n)",
+         "seeded noise on the initial CPG state"},
+        {"psi", &Settings::psi, 0.01, 100.0, "Vicinity", "Eq. 25: c = ψ (clip(n/ε) − ½)³",
+         "vicinity growth/shrink gain"},
+        {"sigma", &Settings::sigma, 0.0, 100.0, "Vicinity", "Eq. 26: ε' = σ c for c < 0",
+         "shrinking rate of the vicinity"},
+        {"rho", &Settings::rho, 0.0, 100.0, "Vicinity", "Eq. 26: ε' = ρ ε² c for c ≥ 0",
+         "growth rate of the vicinity"},
+        {"eps0", &Settings::eps0, 1e-3, 10.0, "Vicinity", "initial ε (E4)",
+         "initial vicinity radius"},
+        {"eta0", &Settings::eta0, 0.0, 100.0, "Learning rate", "η(t) = η₀ / (1 + t/τ_η)",
+         "initial learning rate"},
+        {"tau_eta", &Settings::tauEta, 1.0, 1e6, "Learning rate", "η(t) = η₀ / (1 + t/τ_η)",
+         "decay time of the learning rate (E3)"},
+        {"mu", &Settings::mu, 0.0, 100.0, "PLM phase", "Eq. 36-38: m' = μ (…)",
+         "speed of the phase weights m_i"},
+        {"contralateral", &Settings::contralateral, 0.0, 5.0, "PLM phase",
+         "Eq. 36-38: factor on d_k c_k", "strength of the left/right repulsion"},
+        {"eps_sig", &Settings::epsSig, 0.1, 100.0, "PLM signal", "Eq. 44: s = exp(−ε‖y − w_sig‖²)",
+         "sharpness of the training signal"},
+        {"sig_threshold", &Settings::sigThreshold, 0.0, 0.999, "PLM signal",
+         "Eq. 45: ŝ = clip((s − 0.9)·10)", "level above which ŝ rises"},
+        {"sig_gain", &Settings::sigGain, 1.0, 1000.0, "PLM signal", "Eq. 45: ŝ = clip((s − 0.9)·10)",
+         "slope of ŝ"},
+        {"kappa", &Settings::kappa, 0.0, 1.0, "PLM phase learner", "Eq. 47: a := a − κ p(t⁻)",
+         "learning rate of the phase speed a"},
+        {"a0", &Settings::a0, -10.0, -1e-3, "PLM phase learner", "a at the first reset (E2)",
+         "initial phase speed"},
+        {"eps_phase", &Settings::epsPhase, 0.1, 1000.0, "PLM cycle weights",
+         "Eq. 49: p_i^m = exp(−ε g(m_i − φ̂)²)", "width of the phase gate"},
+        {"eps_out", &Settings::epsOut, 0.1, 1000.0, "Readout", "p_i = exp(−ε_out ‖y − w_i‖²) (E7)",
+         "sharpness of the output pulses"},
+    };
+    return table;
+}
+
+const ParameterInfo *findParameter(const std::string &key)
+{
+    for (const ParameterInfo &info : parameterTable())
+        if (key == info.key)
+            return &info;
+    return nullptr;
+}
+
+std::string formatRange(const ParameterInfo &info)
+{
+    std::ostringstream out;
+    out << "[" << info.min << ", " << info.max << "]";
+    return out.str();
+}
+
+std::optional<std::string> validate(const Settings &settings)
+{
+    for (const ParameterInfo &info : parameterTable()) {
+        const double value = settings.*info.field;
+        if (!std::isfinite(value) || value < info.min || value > info.max) {
+            std::ostringstream out;
+            out << info.key << " = " << value << " is outside the allowed range "
+                << formatRange(info);
+            return out.str();
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> validateDphi(double dphi)
+{
+    if (!std::isfinite(dphi) || dphi <= 0.0 || dphi > kPi + 1e-12) {
+        std::ostringstream out;
+        out << "dphi = " << dphi << " is outside the allowed range (0, pi]";
+        return out.str();
+    }
+    return std::nullopt;
+}
+
+std::optional<double> parseNumber(const std::string &text)
+{
+    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+        return std::nullopt;
+    char *end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size())
+        return std::nullopt;
+    return value;
+}
+
+std::optional<double> parseDphi(const std::string &text)
+{
+    if (text == "wave")
+        return kPi / 3.0;
+    if (text == "transition")
+        return 2.0 * kPi / 3.0;
+    if (text == "tripod")
+        return kPi;
+    const auto piAt = text.find("pi");
+    if (piAt == std::string::npos)
+        return parseNumber(text);
+    // [factor[*]]pi[/divisor]
+    std::string factorText = text.substr(0, piAt);
+    if (!factorText.empty() && factorText.back() == '*')
+        factorText.pop_back();
+    double factor = 1.0;
+    if (!factorText.empty()) {
+        const auto parsed = parseNumber(factorText);
+        if (!parsed)
+            return std::nullopt;
+        factor = *parsed;
+    }
+    const std::string rest = text.substr(piAt + 2);
+    double divisor = 1.0;
+    if (!rest.empty()) {
+        if (rest.front() != '/')
+            return std::nullopt;
+        const auto parsed = parseNumber(rest.substr(1));
+        if (!parsed || *parsed == 0.0)
+            return std::nullopt;
+        divisor = *parsed;
+    }
+    return factor * kPi / divisor;
+}
+
+} // namespace gaitlab

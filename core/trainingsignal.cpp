@@ -1,0 +1,85 @@
+// PLM training signal and phase learner (Eq. 39-48). w_sig settles on the limit cycle by the
+// dynamic vicinity; its RBF s(t) pulses once per cycle; p(t) falls at rate a between pulses
+// and is reset to 1 once per pulse (erratum E2), a learning -1/T from p just before a reset.
+
+#include <cmath>
+
+#include "circular.h"
+#include "fastexp.h"
+#include "phaselearnerbatch.h"
+#include "vicinity.h"
+
+namespace gaitlab {
+
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time)
+{
+    using B = PhaseLearnerBatch;
+    const std::size_t n = lanes.lanes();
+    const double dt = settings.dt;
+    const double eta = learningRate(time, settings);
+    const double *__restrict y0 = lanes.cur(B::kY + 0);
+    const double *__restrict y1 = lanes.cur(B::kY + 1);
+    const double *__restrict y2 = lanes.cur(B::kY + 2);
+    const double *__restrict y3 = lanes.cur(B::kY + 3);
+    const double *__restrict yn0 = lanes.next(B::kY + 0);
+    const double *__restrict yn1 = lanes.next(B::kY + 1);
+    const double *__restrict yn2 = lanes.next(B::kY + 2);
+    const double *__restrict yn3 = lanes.next(B::kY + 3);
+    const double *__restrict w0 = lanes.cur(B::kWSig + 0);
+    const double *__restrict w1 = lanes.cur(B::kWSig + 1);
+    const double *__restrict w2 = lanes.cur(B::kWSig + 2);
+    const double *__restrict w3 = lanes.cur(B::kWSig + 3);
+    double *__restrict wn0 = lanes.next(B::kWSig + 0);
+    double *__restrict wn1 = lanes.next(B::kWSig + 1);
+    double *__restrict wn2 = lanes.next(B::kWSig + 2);
+    double *__restrict wn3 = lanes.next(B::kWSig + 3);
+    const double *__restrict eps = lanes.cur(B::kEpsSig);
+    double *__restrict epsNext = lanes.next(B::kEpsSig);
+    const double *__restrict p = lanes.cur(B::kP);
+    double *__restrict pNext = lanes.next(B::kP);
+    const double *__restrict a = lanes.cur(B::kA);
+    double *__restrict aNext = lanes.next(B::kA);
+    const double *__restrict started = lanes.cur(B::kStarted);
+    double *__restrict startedNext = lanes.next(B::kStarted);
+    const double *__restrict resets = lanes.cur(B::kResets);
+    double *__restrict resetsNext = lanes.next(B::kResets);
+    const double *__restrict s = lanes.cur(B::kS);
+    double *__restrict sNext = lanes.next(B::kS);
+    const double *__restrict sPrev = lanes.cur(B::kSPrev);
+    double *__restrict sPrevNext = lanes.next(B::kSPrev);
+    const double *__restrict sPrev2 = lanes.cur(B::kSPrev2);
+    double *__restrict sPrev2Next = lanes.next(B::kSPrev2);
+
+    for (std::size_t i = 0; i < n; ++i) {
+        // w_sig and its vicinity (Eq. 39-43).
+        const double d0 = y0[i] - w0[i], d1 = y1[i] - w1[i], d2 = y2[i] - w2[i],
+                     d3 = y3[i] - w3[i];
+        const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
+        const double pull = dt * eta * bump(distance / eps[i]);
+        const double v0 = w0[i] + pull * d0, v1 = w1[i] + pull * d1, v2 = w2[i] + pull * d2,
+                     v3 = w3[i] + pull * d3;
+        wn0[i] = v0;
+        wn1[i] = v1;
+        wn2[i] = v2;
+        wn3[i] = v3;
+        epsNext[i] = eps[i] + dt * vicinityRate(distance, eps[i], settings);
+
+        // The pulse peaked at the previous step: s rose to it and falls now (E2).
+        const bool peak = sPrev2[i] <= sPrev[i] && sPrev[i] > s[i] &&
+                          signalGate(sPrev[i], settings) > 0.5;
+        const bool wasStarted = started[i] != 0.0;
+        const double pBefore = p[i] + dt * a[i]; // p(t-), Eq. 46
+        aNext[i] = peak ? (wasStarted ? a[i] - settings.kappa * pBefore : settings.a0) : a[i];
+        pNext[i] = peak ? 1.0 : pBefore;
+        startedNext[i] = (wasStarted || peak) ? 1.0 : 0.0;
+        resetsNext[i] = resets[i] + (peak ? 1.0 : 0.0);
+
+        // s of the new state, for the next step's peak test (Eq. 44).
+        const double e0 = yn0[i] - v0, e1 = yn1[i] - v1, e2 = yn2[i] - v2, e3 = yn3[i] - v3;
+        sNext[i] = deterministicExp(-settings.epsSig * (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3));
+        sPrevNext[i] = s[i];
+        sPrev2Next[i] = sPrev[i];
+    }
+}
+
+} // namespace gaitlab

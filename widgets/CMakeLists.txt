@@ -1,0 +1,1 @@
+# Qt views and panels (issue 4).
