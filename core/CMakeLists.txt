@@ -11,6 +11,7 @@ add_library(gaitlab_core STATIC
     legs.cpp legs.h
     matsuoka.cpp matsuoka.h
     perioddetector.cpp perioddetector.h
+    phaseestimator.h
     phaselearnerbatch.cpp phaselearnerbatch.h
     phaseweights.cpp
     seededrandom.h

@@ -32,7 +32,7 @@ void stepCycleWeights(LaneBuffer &lanes, const Settings &settings)
         double *__restrict wn2 = lanes.next(B::wComponent(leg, 2));
         double *__restrict wn3 = lanes.next(B::wComponent(leg, 3));
         for (std::size_t i = 0; i < n; ++i) {
-            // phi_hat = 2 pi (1 - p); p in [-1, 1] keeps it within (-2pi, 4pi): one fold.
+            // phi_hat = 2 pi (1 - p) folded into [0, 2pi) without fmod, so the loop vectorises.
             double phiHat = kTwoPi * (1.0 - p[i]);
             phiHat = phiHat - kTwoPi * std::floor(phiHat * (1.0 / kTwoPi));
             const double offset = circularDifference(m[i] - phiHat);

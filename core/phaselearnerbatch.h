@@ -1,6 +1,7 @@
 #pragma once
 
 #include "learnerbatch.h"
+#include "phaseestimator.h"
 
 namespace gaitlab {
 
@@ -45,8 +46,7 @@ void stepCycleWeights(LaneBuffer &lanes, const Settings &settings);
 // Training-signal helpers shared by the kernel and the state readout.
 inline double signalGate(double s, const Settings &settings)
 {
-    const double x = (s - settings.sigThreshold) * settings.sigGain;
-    return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+    return signalGate(s, settings.sigThreshold, settings.sigGain);
 }
 
 // phi_hat = 2 pi (1 - p) mod 2 pi (Eq. 48).

@@ -6,6 +6,7 @@
 
 #include "circular.h"
 #include "fastexp.h"
+#include "phaseestimator.h"
 #include "phaselearnerbatch.h"
 #include "vicinity.h"
 
@@ -17,6 +18,8 @@ void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time
     const std::size_t n = lanes.lanes();
     const double dt = settings.dt;
     const double eta = learningRate(time, settings);
+    const PhaseEstimatorParameters clock{dt, settings.kappa, settings.a0, settings.sigThreshold,
+                                         settings.sigGain};
     const double *__restrict y0 = lanes.cur(B::kY + 0);
     const double *__restrict y1 = lanes.cur(B::kY + 1);
     const double *__restrict y2 = lanes.cur(B::kY + 2);
@@ -64,15 +67,12 @@ void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time
         wn3[i] = v3;
         epsNext[i] = eps[i] + dt * vicinityRate(distance, eps[i], settings);
 
-        // The pulse peaked at the previous step: s rose to it and falls now (E2).
-        const bool peak = sPrev2[i] <= sPrev[i] && sPrev[i] > s[i] &&
-                          signalGate(sPrev[i], settings) > 0.5;
-        const bool wasStarted = started[i] != 0.0;
-        const double pBefore = p[i] + dt * a[i]; // p(t-), Eq. 46
-        aNext[i] = peak ? (wasStarted ? a[i] - settings.kappa * pBefore : settings.a0) : a[i];
-        pNext[i] = peak ? 1.0 : pBefore;
-        startedNext[i] = (wasStarted || peak) ? 1.0 : 0.0;
-        resetsNext[i] = resets[i] + (peak ? 1.0 : 0.0);
+        double pi = p[i], ai = a[i], startedi = started[i], resetsi = resets[i];
+        phaseEstimatorStep(pi, ai, startedi, resetsi, sPrev2[i], sPrev[i], s[i], clock);
+        pNext[i] = pi;
+        aNext[i] = ai;
+        startedNext[i] = startedi;
+        resetsNext[i] = resetsi;
 
         // s of the new state, for the next step's peak test (Eq. 44).
         const double e0 = yn0[i] - v0, e1 = yn1[i] - v1, e2 = yn2[i] - v2, e3 = yn3[i] - v3;

@@ -1,0 +1,8 @@
+# Tests of gaitlab-cli and its argument parser.
+add_executable(test_cliarguments test_cliarguments.cpp)
+target_link_libraries(test_cliarguments PRIVATE gaitlab_cliparse GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_cliarguments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+add_test(NAME cli_contract
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:gaitlab-cli>)
+set_tests_properties(cli_contract PROPERTIES LABELS cli)

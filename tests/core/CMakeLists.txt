@@ -1,0 +1,12 @@
+# Core tests: one executable per core concept.
+gaitlab_core_test(test_circular test_circular.cpp)
+gaitlab_core_test(test_fastexp test_fastexp.cpp)
+gaitlab_core_test(test_gaitreadout test_gaitreadout.cpp)
+gaitlab_core_test(test_golden test_golden.cpp)
+gaitlab_core_test(test_learner test_learner.cpp)
+gaitlab_core_test(test_matsuoka test_matsuoka.cpp)
+gaitlab_core_test(test_phaseestimator test_phaseestimator.cpp)
+gaitlab_core_test(test_phaselearner test_phaselearner.cpp)
+gaitlab_core_test(test_settings test_settings.cpp)
+gaitlab_core_test(test_specialnorm test_specialnorm.cpp)
+gaitlab_core_test(test_specialnormlearner test_specialnormlearner.cpp)

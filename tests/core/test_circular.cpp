@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "circular.h"
+
+using namespace gaitlab;
+
+struct CircularCase
+{
+    double x;
+    double expected;
+};
+
+class CircularDifferenceTest : public ::testing::TestWithParam<CircularCase>
+{
+};
+
+TEST_P(CircularDifferenceTest, SignedDifferenceInMinusPiPi)
+{
+    const CircularCase c = GetParam();
+    EXPECT_NEAR(circularDifference(c.x), c.expected, 1e-12) << "x = " << c.x;
+}
+
+// E1: the thesis's sign(x)(2pi - |x|) gives +0.5pi for 1.5pi; the signed difference is -0.5pi.
+INSTANTIATE_TEST_SUITE_P(
+    Table, CircularDifferenceTest,
+    ::testing::Values(CircularCase{1.5 * kPi, -0.5 * kPi}, CircularCase{-1.5 * kPi, 0.5 * kPi},
+                      CircularCase{0.0, 0.0}, CircularCase{0.25 * kPi, 0.25 * kPi},
+                      CircularCase{-0.25 * kPi, -0.25 * kPi}, CircularCase{kPi, kPi},
+                      CircularCase{1.9 * kPi, -0.1 * kPi}, CircularCase{-1.9 * kPi, 0.1 * kPi},
+                      CircularCase{1.0001 * kPi, -0.9999 * kPi}));
+
+TEST(CircularDifference, StaysInHalfOpenInterval)
+{
+    for (int i = -1000; i <= 1000; ++i) {
+        const double x = 1.999 * kPi * i / 1000.0;
+        const double g = circularDifference(x);
+        EXPECT_GT(g, -kPi - 1e-12);
+        EXPECT_LE(g, kPi + 1e-12);
+        // g(x) differs from x by a whole number of turns.
+        const double turns = (x - g) / kTwoPi;
+        EXPECT_NEAR(turns, std::round(turns), 1e-12);
+    }
+}
+
+struct ChordCase
+{
+    double b;
+    double expected;
+};
+
+class ChordDistanceTest : public ::testing::TestWithParam<ChordCase>
+{
+};
+
+TEST_P(ChordDistanceTest, ChordOfTheUnitCircle)
+{
+    EXPECT_NEAR(chordDistance(GetParam().b), GetParam().expected, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, ChordDistanceTest,
+                         ::testing::Values(ChordCase{0.0, 0.0}, ChordCase{kPi, 2.0},
+                                           ChordCase{kPi / 3.0, 1.0},
+                                           ChordCase{2.0 * kPi / 3.0, std::sqrt(3.0)},
+                                           ChordCase{5.0 * kPi / 3.0, 1.0},
+                                           ChordCase{kTwoPi, 0.0}));
+
+TEST(Clip, BoundsAndPassThrough)
+{
+    EXPECT_EQ(clip(-3.0, -2.0, 2.0), -2.0);
+    EXPECT_EQ(clip(3.0, -2.0, 2.0), 2.0);
+    EXPECT_EQ(clip(0.5, -2.0, 2.0), 0.5);
+    EXPECT_EQ(clip(-2.0, -2.0, 2.0), -2.0);
+    EXPECT_EQ(clip(1.0, 0.0, 1.0), 1.0);
+}
+
+TEST(Bump, OneMinusSquareInsideZeroOutside)
+{
+    EXPECT_EQ(bump(0.0), 1.0);
+    EXPECT_DOUBLE_EQ(bump(0.5), 0.75);
+    EXPECT_EQ(bump(1.0), 0.0);
+    EXPECT_EQ(bump(1.5), 0.0);
+    EXPECT_EQ(bump(10.0), 0.0);
+}
+
+TEST(WrapTwoPi, IntoZeroTwoPi)
+{
+    EXPECT_NEAR(wrapTwoPi(-0.5), kTwoPi - 0.5, 1e-12);
+    EXPECT_NEAR(wrapTwoPi(kTwoPi + 0.25), 0.25, 1e-12);
+    EXPECT_EQ(wrapTwoPi(0.0), 0.0);
+    EXPECT_LT(wrapTwoPi(kTwoPi), kTwoPi);
+    EXPECT_GE(wrapTwoPi(-1e-300), 0.0);
+    EXPECT_LT(wrapTwoPi(-1e-300), kTwoPi);
+}

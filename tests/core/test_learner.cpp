@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+
+#include "learner.h"
+#include "statecsv.h"
+
+using namespace gaitlab;
+
+TEST(Learner, StateExposesEveryQuantityAfterEachStep)
+{
+    Learner learner(Method::Plm, Settings{}, kPi, 1);
+    learner.step(3000);
+    const LearnerState &s = learner.state();
+    EXPECT_EQ(s.iteration, 3000);
+    EXPECT_DOUBLE_EQ(s.time, 30.0);
+    EXPECT_DOUBLE_EQ(s.eta, 1.0 / (1.0 + 30.0 / 1000.0));
+    EXPECT_TRUE(s.started);
+    EXPECT_NEAR(s.phiHat, std::fmod(kTwoPi * (1.0 - s.p) + 2 * kTwoPi, kTwoPi), 1e-12);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        double d2 = 0.0;
+        for (int k = 0; k < kCpgDim; ++k)
+            d2 += (s.y[k] - s.w[leg][k]) * (s.y[k] - s.w[leg][k]);
+        EXPECT_NEAR(s.pulses[leg], std::exp(-8.0 * d2), 1e-14);
+    }
+    EXPECT_GE(s.sHat, 0.0);
+    EXPECT_LE(s.sHat, 1.0);
+}
+
+TEST(Learner, PerturbedCpgReturnsToTheSameCycle)
+{
+    Learner learner(Method::Plm, Settings{}, kPi, 1);
+    learner.step(20000);
+    const double period = learner.measureGait().period;
+    learner.perturbCpg({0.3, -0.2, 0.1, 0.0});
+    learner.step(3000);
+    const GaitMeasurement gait = learner.measureGait();
+    EXPECT_NEAR(gait.period, period, 1e-3);
+    EXPECT_TRUE(gait.correct);
+}
+
+TEST(Learner, RestoreReplaysTheSameFuture)
+{
+    Learner learner(Method::Plm, Settings{}, 2.0 * kPi / 3.0, 5);
+    learner.step(4000);
+    const LearnerState snapshot = learner.state();
+    learner.step(1000);
+    const LearnerState expected = learner.state();
+
+    Learner other(Method::Plm, Settings{}, 2.0 * kPi / 3.0, 99);
+    ASSERT_FALSE(other.restore(snapshot).has_value());
+    other.step(1000);
+    EXPECT_EQ(other.state().y, expected.y);
+    EXPECT_EQ(other.state().w, expected.w);
+    EXPECT_EQ(other.state().m, expected.m);
+    EXPECT_EQ(other.state().a, expected.a);
+    EXPECT_EQ(other.state().iteration, expected.iteration);
+
+    LearnerState broken = snapshot;
+    broken.a = std::nan("");
+    EXPECT_TRUE(other.restore(broken).has_value());
+    EXPECT_EQ(other.state().y, expected.y);
+    LearnerState foreign = snapshot;
+    foreign.method = Method::Snm;
+    EXPECT_TRUE(other.restore(foreign).has_value());
+}
+
+TEST(Learner, LearnedPeriodIsMinusOneOverA)
+{
+    Learner learner(Method::Plm, Settings{}, kPi, 2);
+    learner.step(20000);
+    EXPECT_DOUBLE_EQ(learner.learnedPeriod(), -1.0 / learner.state().a);
+    EXPECT_NEAR(learner.learnedPeriod(), learner.cpgPeriod(), 0.03);
+    Learner snm(Method::Snm, Settings{}, kPi, 2);
+    snm.step(2000);
+    EXPECT_NEAR(snm.learnedPeriod(), 2.216, 0.005);
+}
+
+TEST(StateCsv, OneColumnPerQuantity)
+{
+    Learner learner(Method::Plm, Settings{}, kPi, 2);
+    learner.step(10);
+    const std::string header = stateCsvHeader();
+    const std::string row = stateCsvRow(learner.state());
+    const auto columns = [](const std::string &line) {
+        return std::count(line.begin(), line.end(), ',') + 1;
+    };
+    EXPECT_EQ(columns(header), columns(row));
+    EXPECT_EQ(columns(header), 3 + 4 + 24 + 6 + 6 + 6 + 4 + 8);
+    EXPECT_EQ(row.rfind("10,", 0), 0u);
+    EXPECT_NE(header.find(",a,"), std::string::npos);
+}
