@@ -26,6 +26,8 @@ int main(int argc, char *argv[])
     const CliArguments &args = *parsed.arguments;
     if (args.command == "learn")
         return runLearn(args, out, err);
+    if (args.command == "walk")
+        return runWalk(args, out, err);
     if (args.command == "bench")
         return runBench(args, out, err);
     err << "error: command '" << args.command << "' is not built into this gaitlab-cli\n";

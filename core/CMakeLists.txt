@@ -3,7 +3,11 @@ add_library(gaitlab_core STATIC
     circular.h
     cycleweights.cpp
     fastexp.h
+    gaitdriver.cpp gaitdriver.h
     gaitreadout.cpp gaitreadout.h
+    hexapoddraw.h
+    hexapodwalk.cpp hexapodwalk.h
+    hexapodworld.cpp hexapodworld.h
     lanebuffer.h
     learner.cpp learner.h
     learnerbatch.cpp learnerbatch.h
@@ -17,6 +21,7 @@ add_library(gaitlab_core STATIC
     seededrandom.h
     settings.cpp settings.h
     statecsv.cpp statecsv.h
+    supportpolygon.cpp supportpolygon.h
     specialnorm.cpp specialnorm.h
     specialnormlearnerbatch.cpp specialnormlearnerbatch.h
     trainingsignal.cpp

@@ -6,3 +6,7 @@ gtest_discover_tests(test_cliarguments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cl
 add_test(NAME cli_contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:gaitlab-cli>)
 set_tests_properties(cli_contract PROPERTIES LABELS cli)
+
+add_test(NAME cli_walk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_walk.sh $<TARGET_FILE:gaitlab-cli>)
+set_tests_properties(cli_walk PROPERTIES LABELS cli)

@@ -1,0 +1,156 @@
+// gaitlab-cli walk (SPEC §11): learn, then walk the Box2D hexapod S seconds of robot time.
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <cmath>
+
+#include "clicommands.h"
+#include "hexapodwalk.h"
+#include "learner.h"
+
+using namespace gaitlab;
+
+namespace {
+
+QString traceHeader()
+{
+    QString header = QStringLiteral("iteration,time,x,y,heading,vx,vy,omega,margin,stable");
+    for (int leg = 1; leg <= kLegCount; ++leg)
+        header += QStringLiteral(",foot%1_x,foot%1_y,foot%1_stance").arg(leg);
+    return header;
+}
+
+QString traceRow(const HexapodWorld &world)
+{
+    const auto number = [](double value) { return QString::number(value, 'g', 17); };
+    const Point2 p = world.trunkPosition();
+    const Point2 v = world.trunkVelocity();
+    QStringList row{QString::number(world.iteration()),
+                    number(world.time()),
+                    number(p.x),
+                    number(p.y),
+                    number(world.trunkHeading()),
+                    number(v.x),
+                    number(v.y),
+                    number(world.trunkAngularVelocity()),
+                    number(world.stabilityMargin()),
+                    world.staticallyStable() ? QStringLiteral("1") : QStringLiteral("0")};
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        const Point2 foot = world.footPosition(leg);
+        row << number(foot.x) << number(foot.y)
+            << (world.inStance(leg) ? QStringLiteral("1") : QStringLiteral("0"));
+    }
+    return row.join(',');
+}
+
+QJsonObject walkReport(const CliArguments &args, const Learner &learner, const HexapodWalk &walk)
+{
+    const HexapodReport &r = walk.report();
+    const HexapodConfig &config = walk.world().config();
+    QJsonArray steps, stance, disabled, neverDown;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        steps.append(static_cast<qint64>(r.steps[leg]));
+        stance.append(r.stanceFraction[leg]);
+        if (config.disabled[leg])
+            disabled.append(leg + 1);
+        if (r.iterations > 0 && r.stanceFraction[leg] == 0.0)
+            neverDown.append(leg + 1);
+    }
+    QJsonObject report{{"method", methodName(args.method)},
+                       {"dphi", args.dphi},
+                       {"seed", static_cast<qint64>(args.seed)},
+                       {"iterations", static_cast<qint64>(args.iterations)},
+                       {"gait", args.idealPhases ? "ideal" : "learned"},
+                       {"period", learner.learnedPeriod()},
+                       {"step_length", config.stepLength},
+                       {"seconds", r.time},
+                       {"walk_iterations", static_cast<qint64>(r.iterations)},
+                       {"distance", r.distance},
+                       {"forward_distance", r.forwardDistance},
+                       {"path_length", r.pathLength},
+                       {"speed", r.speed},
+                       {"heading_drift_deg", r.headingDriftDeg},
+                       {"travel_direction_deg", r.travelDirectionDeg},
+                       {"min_stability_margin", r.minStabilityMargin},
+                       {"unstable_fraction", r.unstableFraction},
+                       {"max_legs_in_swing", r.maxSwinging},
+                       {"steps", steps},
+                       {"stance_fraction", stance},
+                       {"disabled_legs", disabled},
+                       {"legs_never_down", neverDown}};
+    if (const auto &divergence = learner.divergence())
+        report["diverged"] = QJsonObject{{"quantity", QString::fromStdString(divergence->quantity)},
+                                         {"iteration", static_cast<qint64>(divergence->iteration)}};
+    return report;
+}
+
+} // namespace
+
+int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
+{
+    HexapodConfig config;
+    if (args.stepLength != 0.0)
+        config.stepLength = args.stepLength;
+    for (const QString &text : args.disabledLegs) {
+        bool ok = false;
+        const int leg = text.toInt(&ok);
+        if (!ok || leg < 1 || leg > kLegCount) {
+            err << "error: --disable-leg '" << text << "' must be a leg number 1-6\n";
+            return CliBadArguments;
+        }
+        config.disabled[leg - 1] = true;
+    }
+    if (const auto error = HexapodWorld::validate(config)) {
+        err << "error: " << QString::fromStdString(*error) << "\n";
+        return CliBadArguments;
+    }
+    const double dt = args.settings.dt;
+    const double walkIterations = std::round(args.seconds / dt);
+    if (!std::isfinite(walkIterations) || walkIterations < 0.0 || walkIterations > 1e9) {
+        err << "error: --seconds " << args.seconds << " at dt " << dt
+            << " is more than 1e9 iterations\n";
+        return CliBadArguments;
+    }
+
+    Learner learner(args.method, args.settings, args.dphi, args.seed);
+    HexapodWalk walk(config, args.idealPhases);
+    QSaveFile trace(args.tracePath);
+    QTextStream traceOut;
+    if (!args.tracePath.isEmpty()) {
+        if (!trace.open(QIODevice::WriteOnly | QIODevice::Text)) {
+            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
+                << "\n";
+            return CliBadArguments;
+        }
+        traceOut.setDevice(&trace);
+        traceOut << traceHeader() << "\n" << traceRow(walk.world()) << "\n";
+    }
+
+    learner.step(args.iterations);
+    const auto total = static_cast<std::int64_t>(walkIterations);
+    for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
+        if (!walk.step(learner))
+            break;
+        if (!args.tracePath.isEmpty() && walk.world().iteration() % args.every == 0)
+            traceOut << traceRow(walk.world()) << "\n";
+    }
+    if (!args.tracePath.isEmpty()) {
+        traceOut.flush();
+        if (!trace.commit()) {
+            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
+                << "\n";
+            return CliInternalError;
+        }
+    }
+    out << QJsonDocument(walkReport(args, learner, walk)).toJson(QJsonDocument::Indented);
+    if (const auto &divergence = learner.divergence()) {
+        err << "error: " << QString::fromStdString(divergence->quantity)
+            << " became non-finite at iteration " << divergence->iteration
+            << "; the walk stopped there (try a smaller dt)\n";
+        return CliDiverged;
+    }
+    return CliOk;
+}
