@@ -8,6 +8,7 @@ target_link_libraries(gaitlab_cliparse PUBLIC gaitlab_core Qt6::Core)
 qt_add_executable(gaitlab-cli
     clicommands.cpp clicommands.h
     climain.cpp
+    clisweep.cpp
     cliwalk.cpp
 )
 target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "batchrunner.h"
 #include "learner.h"
 #include "statecsv.h"
 
@@ -119,13 +120,11 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
 
 int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
 {
-    auto batch = LearnerBatch::create(args.method, static_cast<std::size_t>(args.cpgs),
-                                      args.settings, args.dphi);
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(args.cpgs));
     std::iota(seeds.begin(), seeds.end(), args.seed);
-    batch->reset(seeds);
+    BatchRunner runner(args.method, args.settings, args.dphi, seeds, args.threads);
     const auto start = std::chrono::steady_clock::now();
-    batch->run(args.iterations);
+    runner.run(args.iterations);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double steps = static_cast<double>(args.cpgs) * static_cast<double>(args.iterations);
@@ -134,7 +133,7 @@ int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
                              {"ns_per_cpg_step", steps > 0 ? seconds * 1e9 / steps : 0.0},
                              {"cpgs", static_cast<qint64>(args.cpgs)},
                              {"iterations", static_cast<qint64>(args.iterations)},
-                             {"threads", args.threads}};
+                             {"threads", runner.threads()}};
     out << QJsonDocument(report).toJson(QJsonDocument::Indented);
     return CliOk;
 }

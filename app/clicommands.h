@@ -10,3 +10,4 @@ enum CliExit { CliOk = 0, CliInternalError = 1, CliBadArguments = 2, CliDiverged
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err);
 int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err);
 int runBench(const CliArguments &args, QTextStream &out, QTextStream &err);
+int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err);

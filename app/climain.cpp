@@ -30,6 +30,8 @@ int main(int argc, char *argv[])
         return runWalk(args, out, err);
     if (args.command == "bench")
         return runBench(args, out, err);
+    if (args.command == "sweep")
+        return runSweep(args, out, err);
     err << "error: command '" << args.command << "' is not built into this gaitlab-cli\n";
     return CliBadArguments;
 }

@@ -10,33 +10,42 @@
 
 namespace gaitlab {
 
-void stepCycleWeights(LaneBuffer &lanes, const Settings &settings)
+GAITLAB_LANE_KERNEL
+void stepCycleWeights(LaneBuffer &lanes, const Settings &settings, std::size_t begin,
+                      std::size_t end)
 {
     using B = PhaseLearnerBatch;
-    const std::size_t n = lanes.lanes();
+    const std::size_t n = end - begin;
     const double dt = settings.dt;
-    const double *__restrict p = lanes.cur(B::kP);
-    const double *__restrict started = lanes.cur(B::kStarted);
+    const double minusEpsPhase = -settings.epsPhase;
+    const double *__restrict p = lanes.cur(B::kP) + begin;
+    const double *__restrict started = lanes.cur(B::kStarted) + begin;
+    // phi_hat = 2 pi (1 - p) is the same for every leg: once per lane, not six times.
+    // p in [-1, 1] keeps it within (-2pi, 4pi): one fold.
+    double phiHat[LearnerBatch::kBlockLanes];
+    GAITLAB_LANE_LOOP
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = kTwoPi * (1.0 - p[i]);
+        phiHat[i] = x - kTwoPi * std::floor(x * (1.0 / kTwoPi));
+    }
+    const double *__restrict y0 = lanes.cur(B::kY + 0) + begin;
+    const double *__restrict y1 = lanes.cur(B::kY + 1) + begin;
+    const double *__restrict y2 = lanes.cur(B::kY + 2) + begin;
+    const double *__restrict y3 = lanes.cur(B::kY + 3) + begin;
     for (int leg = 0; leg < kLegCount; ++leg) {
-        const double *__restrict m = lanes.cur(B::kM + leg);
-        const double *__restrict y0 = lanes.cur(B::kY + 0);
-        const double *__restrict y1 = lanes.cur(B::kY + 1);
-        const double *__restrict y2 = lanes.cur(B::kY + 2);
-        const double *__restrict y3 = lanes.cur(B::kY + 3);
-        const double *__restrict w0 = lanes.cur(B::wComponent(leg, 0));
-        const double *__restrict w1 = lanes.cur(B::wComponent(leg, 1));
-        const double *__restrict w2 = lanes.cur(B::wComponent(leg, 2));
-        const double *__restrict w3 = lanes.cur(B::wComponent(leg, 3));
-        double *__restrict wn0 = lanes.next(B::wComponent(leg, 0));
-        double *__restrict wn1 = lanes.next(B::wComponent(leg, 1));
-        double *__restrict wn2 = lanes.next(B::wComponent(leg, 2));
-        double *__restrict wn3 = lanes.next(B::wComponent(leg, 3));
+        const double *__restrict m = lanes.cur(B::kM + leg) + begin;
+        const double *__restrict w0 = lanes.cur(B::wComponent(leg, 0)) + begin;
+        const double *__restrict w1 = lanes.cur(B::wComponent(leg, 1)) + begin;
+        const double *__restrict w2 = lanes.cur(B::wComponent(leg, 2)) + begin;
+        const double *__restrict w3 = lanes.cur(B::wComponent(leg, 3)) + begin;
+        double *__restrict wn0 = lanes.next(B::wComponent(leg, 0)) + begin;
+        double *__restrict wn1 = lanes.next(B::wComponent(leg, 1)) + begin;
+        double *__restrict wn2 = lanes.next(B::wComponent(leg, 2)) + begin;
+        double *__restrict wn3 = lanes.next(B::wComponent(leg, 3)) + begin;
+        GAITLAB_LANE_LOOP
         for (std::size_t i = 0; i < n; ++i) {
-            // phi_hat = 2 pi (1 - p) folded into [0, 2pi) without fmod, so the loop vectorises.
-            double phiHat = kTwoPi * (1.0 - p[i]);
-            phiHat = phiHat - kTwoPi * std::floor(phiHat * (1.0 / kTwoPi));
-            const double offset = circularDifference(m[i] - phiHat);
-            const double gate = started[i] * deterministicExp(-settings.epsPhase * offset * offset);
+            const double offset = circularDifference(m[i] - phiHat[i]);
+            const double gate = started[i] * deterministicExp(minusEpsPhase * offset * offset);
             const double k = dt * gate;
             wn0[i] = w0[i] + k * (y0[i] - w0[i]);
             wn1[i] = w1[i] + k * (y1[i] - w1[i]);

@@ -13,7 +13,7 @@ namespace gaitlab {
 LearnerBatch::LearnerBatch(Method method, int components, std::size_t instances,
                            const Settings &settings, double dphi)
     : m_lanes(components, instances), m_settings(settings), m_dphi(dphi), m_method(method),
-      m_divergence(instances), m_finiteProbe(instances, 0.0)
+      m_divergence(instances)
 {
 }
 
@@ -54,12 +54,16 @@ void LearnerBatch::reset(const std::vector<std::uint64_t> &seeds)
 
 void LearnerBatch::step()
 {
-    computeNext();
-    if (m_divergedCount > 0)
-        for (std::size_t lane = 0; lane < size(); ++lane)
-            if (m_divergence[lane])
-                m_lanes.holdLane(lane);
-    checkFinite();
+    const std::size_t n = size();
+    for (std::size_t begin = 0; begin < n; begin += kBlockLanes) {
+        const std::size_t end = begin + kBlockLanes < n ? begin + kBlockLanes : n;
+        computeNext(begin, end);
+        if (m_divergedCount > 0)
+            for (std::size_t lane = begin; lane < end; ++lane)
+                if (m_divergence[lane])
+                    m_lanes.holdLane(lane);
+        checkFinite(begin, end);
+    }
     m_lanes.commit();
     ++m_iteration;
 }
@@ -70,20 +74,45 @@ void LearnerBatch::run(std::int64_t iterations)
         step();
 }
 
-// x - x is 0 for a finite x and NaN otherwise; summing it per lane is one vectorised pass.
-void LearnerBatch::checkFinite()
+namespace {
+
+// The sum of a lane's components is finite when every component is (the other way round
+// only fails on an overflow of the sum, which the exact test below then clears): one add per
+// component instead of x - x and an add. Returns whether every sum is finite.
+GAITLAB_LANE_KERNEL
+bool sumComponents(const LaneBuffer &lanes, std::size_t begin, std::size_t end,
+                   double *__restrict sum)
 {
-    const std::size_t n = size();
-    double *__restrict probe = m_finiteProbe.data();
-    for (std::size_t lane = 0; lane < n; ++lane)
-        probe[lane] = 0.0;
-    for (int c = 0; c < m_lanes.components(); ++c) {
-        const double *__restrict x = m_lanes.next(c);
-        for (std::size_t lane = 0; lane < n; ++lane)
-            probe[lane] += x[lane] - x[lane];
+    const std::size_t n = end - begin;
+    const double *__restrict first = lanes.next(0) + begin;
+    GAITLAB_LANE_LOOP
+    for (std::size_t i = 0; i < n; ++i)
+        sum[i] = first[i];
+    for (int c = 1; c < lanes.components(); ++c) {
+        const double *__restrict x = lanes.next(c) + begin;
+        GAITLAB_LANE_LOOP
+        for (std::size_t i = 0; i < n; ++i)
+            sum[i] += x[i];
     }
-    for (std::size_t lane = 0; lane < n; ++lane) {
-        if (probe[lane] == 0.0)
+    int nonFinite = 0; // x - x is 0 for a finite x and NaN otherwise
+    GAITLAB_LANE_LOOP
+    for (std::size_t i = 0; i < n; ++i)
+        nonFinite |= sum[i] - sum[i] != 0.0;
+    return nonFinite == 0;
+}
+
+} // namespace
+
+// Checks the block while it is still in L1.
+void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
+{
+    const std::size_t n = end - begin;
+    alignas(64) double sum[kBlockLanes];
+    if (sumComponents(m_lanes, begin, end, sum))
+        return;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t lane = begin + i;
+        if (std::isfinite(sum[i]) || m_divergence[lane])
             continue;
         for (int c = 0; c < m_lanes.components(); ++c) {
             if (!std::isfinite(m_lanes.next(c)[lane])) {
@@ -91,6 +120,8 @@ void LearnerBatch::checkFinite()
                 break;
             }
         }
+        if (!m_divergence[lane])
+            continue; // the sum overflowed, every component is finite
         m_lanes.holdLane(lane);
         ++m_divergedCount;
     }

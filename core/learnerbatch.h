@@ -19,6 +19,10 @@ class SeededRandom;
 class LearnerBatch
 {
 public:
+    // Lanes are stepped in blocks of this many, every kernel in turn, so that a block's
+    // state stays in L1 for any N. A multiple of the alignment keeps vector loads aligned.
+    static constexpr std::size_t kBlockLanes = 64;
+
     virtual ~LearnerBatch() = default;
 
     static std::unique_ptr<LearnerBatch> create(Method method, std::size_t instances,
@@ -66,8 +70,9 @@ protected:
     LearnerBatch(Method method, int components, std::size_t instances, const Settings &settings,
                  double dphi);
 
-    // Reads every component of m_lanes.cur() and writes every component of next().
-    virtual void computeNext() = 0;
+    // Reads every component of lanes [begin, end) of m_lanes.cur() and writes every
+    // component of those lanes of next().
+    virtual void computeNext(std::size_t begin, std::size_t end) = 0;
     virtual void initialiseLane(std::size_t lane, SeededRandom &random) = 0;
     virtual void gatherLane(std::size_t lane, LearnerState &state) const = 0;
     virtual void scatterLane(std::size_t lane, const LearnerState &state) = 0;
@@ -80,11 +85,10 @@ protected:
     std::int64_t m_iteration = 0;
 
 private:
-    void checkFinite();
+    void checkFinite(std::size_t begin, std::size_t end);
 
     Method m_method;
     std::vector<std::optional<Divergence>> m_divergence;
-    std::vector<double> m_finiteProbe;
     std::size_t m_divergedCount = 0;
 };
 

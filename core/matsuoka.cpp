@@ -1,7 +1,10 @@
 #include "matsuoka.h"
 
+#include "lanebuffer.h"
+
 namespace gaitlab {
 
+GAITLAB_LANE_KERNEL
 void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim],
                        std::size_t n, const MatsuokaParameters &cpg, double dt)
 {
@@ -13,6 +16,7 @@ void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpg
     double *__restrict u2n = next[1];
     double *__restrict v1n = next[2];
     double *__restrict v2n = next[3];
+    GAITLAB_LANE_LOOP
     for (std::size_t i = 0; i < n; ++i) {
         double u1 = u1c[i], u2 = u2c[i], v1 = v1c[i], v2 = v2c[i];
         matsuokaStep(u1, u2, v1, v2, cpg, dt);

@@ -19,19 +19,19 @@ PhaseLearnerBatch::PhaseLearnerBatch(std::size_t instances, const Settings &sett
     reset(std::vector<std::uint64_t>(instances, 1));
 }
 
-void PhaseLearnerBatch::computeNext()
+void PhaseLearnerBatch::computeNext(std::size_t begin, std::size_t end)
 {
-    const std::size_t n = size();
     const double *cur[kCpgDim];
     double *next[kCpgDim];
     for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k);
-        next[k] = m_lanes.next(kY + k);
+        cur[k] = m_lanes.cur(kY + k) + begin;
+        next[k] = m_lanes.next(kY + k) + begin;
     }
-    matsuokaStepLanes(cur, next, n, MatsuokaParameters::from(m_settings), m_settings.dt);
-    stepCycleWeights(m_lanes, m_settings);
-    stepPhaseWeights(m_lanes, m_settings, m_dphi);
-    stepTrainingSignal(m_lanes, m_settings, time());
+    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings),
+                      m_settings.dt);
+    stepCycleWeights(m_lanes, m_settings, begin, end);
+    stepPhaseWeights(m_lanes, m_settings, m_dphi, begin, end);
+    stepTrainingSignal(m_lanes, m_settings, time(), begin, end);
 }
 
 void PhaseLearnerBatch::initialiseLane(std::size_t lane, SeededRandom &random)

@@ -31,17 +31,21 @@ public:
     PhaseLearnerBatch(std::size_t instances, const Settings &settings, double dphi);
 
 protected:
-    void computeNext() override;
+    void computeNext(std::size_t begin, std::size_t end) override;
     void initialiseLane(std::size_t lane, SeededRandom &random) override;
     void gatherLane(std::size_t lane, LearnerState &state) const override;
     void scatterLane(std::size_t lane, const LearnerState &state) override;
     const char *componentName(int component) const override;
 };
 
-// The three PLM kernels. Each reads lanes.cur() and writes its own components of next().
-void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi);
-void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time);
-void stepCycleWeights(LaneBuffer &lanes, const Settings &settings);
+// The three PLM kernels. Each reads lanes [begin, end) of lanes.cur() and writes its own
+// components of those lanes of next().
+void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi,
+                      std::size_t begin, std::size_t end);
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time,
+                        std::size_t begin, std::size_t end);
+void stepCycleWeights(LaneBuffer &lanes, const Settings &settings, std::size_t begin,
+                      std::size_t end);
 
 // Training-signal helpers shared by the kernel and the state readout.
 inline double signalGate(double s, const Settings &settings)

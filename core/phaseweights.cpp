@@ -23,23 +23,26 @@ inline double offsetGate(double d) { return clip(std::fabs(d / kPi), 0.0, 1.0); 
 
 } // namespace
 
-void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi)
+GAITLAB_LANE_KERNEL
+void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi,
+                      std::size_t begin, std::size_t end)
 {
     constexpr int kM = PhaseLearnerBatch::kM;
-    const std::size_t n = lanes.lanes();
+    const std::size_t n = end - begin;
     const double rate = settings.dt * settings.mu;
     const double lambda = settings.contralateral;
     for (int q = 0; q < 2; ++q) {
         // m_1..m_6 = front^0, front^1, hind^0, hind^1, middle^0, middle^1.
-        const double *__restrict front = lanes.cur(kM + q);
-        const double *__restrict frontTwin = lanes.cur(kM + 1 - q);
-        const double *__restrict hind = lanes.cur(kM + 2 + q);
-        const double *__restrict hindTwin = lanes.cur(kM + 3 - q);
-        const double *__restrict middle = lanes.cur(kM + 4 + q);
-        const double *__restrict middleTwin = lanes.cur(kM + 5 - q);
-        double *__restrict frontNext = lanes.next(kM + q);
-        double *__restrict hindNext = lanes.next(kM + 2 + q);
-        double *__restrict middleNext = lanes.next(kM + 4 + q);
+        const double *__restrict front = lanes.cur(kM + q) + begin;
+        const double *__restrict frontTwin = lanes.cur(kM + 1 - q) + begin;
+        const double *__restrict hind = lanes.cur(kM + 2 + q) + begin;
+        const double *__restrict hindTwin = lanes.cur(kM + 3 - q) + begin;
+        const double *__restrict middle = lanes.cur(kM + 4 + q) + begin;
+        const double *__restrict middleTwin = lanes.cur(kM + 5 - q) + begin;
+        double *__restrict frontNext = lanes.next(kM + q) + begin;
+        double *__restrict hindNext = lanes.next(kM + 2 + q) + begin;
+        double *__restrict middleNext = lanes.next(kM + 4 + q) + begin;
+        GAITLAB_LANE_LOOP
         for (std::size_t i = 0; i < n; ++i) {
             const double dFrontMiddle = circularDifference(front[i] - middle[i]) - dphi;
             const double dHindMiddle = circularDifference(hind[i] - middle[i]) + dphi;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "circular.h"
+#include "lanebuffer.h"
 #include "matsuoka.h"
 #include "seededrandom.h"
 #include "vicinity.h"
@@ -35,69 +36,133 @@ void SpecialNormLearnerBatch::parametersChanged()
             m_targetDistance[pair++] = chordDistance(std::fabs(phase[i] - phase[j]));
 }
 
-void SpecialNormLearnerBatch::computeNext()
+void SpecialNormLearnerBatch::computeNext(std::size_t begin, std::size_t end)
 {
     const double *cur[kCpgDim];
     double *next[kCpgDim];
     for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k);
-        next[k] = m_lanes.next(kY + k);
+        cur[k] = m_lanes.cur(kY + k) + begin;
+        next[k] = m_lanes.next(kY + k) + begin;
     }
-    matsuokaStepLanes(cur, next, size(), MatsuokaParameters::from(m_settings), m_settings.dt);
-    stepWeights();
+    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings),
+                      m_settings.dt);
+    stepWeights(begin, end);
 }
 
-void SpecialNormLearnerBatch::stepWeights()
+// Lane-vectorised: every loop below runs over the lanes of one block with the pair or leg
+// fixed, so the compiler keeps G and D_ij in registers and steps 4 (AVX2) lanes at a time.
+// The operations and their order are those of the one-instance formula, so every lane gets
+// the bits a single learner would.
+GAITLAB_LANE_KERNEL
+void SpecialNormLearnerBatch::stepWeights(std::size_t begin, std::size_t end)
 {
-    const std::size_t n = size();
+    const std::size_t n = end - begin;
+    const double rate = m_settings.dt * learningRate(time(), m_settings);
     const double dt = m_settings.dt;
-    const double eta = learningRate(time(), m_settings);
     const Eigen::Matrix4d &g = m_norm.metric();
+    // All 16 entries, not the 10 of a symmetric G: the row sums below must use exactly the
+    // entries the formula uses, and G computed in floating point need not be bit-symmetric.
+    const double g00 = g(0, 0), g01 = g(0, 1), g02 = g(0, 2), g03 = g(0, 3);
+    const double g10 = g(1, 0), g11 = g(1, 1), g12 = g(1, 2), g13 = g(1, 3);
+    const double g20 = g(2, 0), g21 = g(2, 1), g22 = g(2, 2), g23 = g(2, 3);
+    const double g30 = g(3, 0), g31 = g(3, 1), g32 = g(3, 2), g33 = g(3, 3);
     const double share = 1.0 / kLegCount;
-    for (std::size_t lane = 0; lane < n; ++lane) {
-        double y[kCpgDim], w[kLegCount][kCpgDim], force[kLegCount][kCpgDim] = {};
+
+    // Pairwise forces (Eq. 19-20): r_i^j pulls w_i towards w_j when they are further apart
+    // than D_ij in the special norm, pushes it away when closer; r_j^i = -r_i^j. Pairs are
+    // visited in the order (0,1), (0,2), ..., (4,5), so each leg's force sums its terms in
+    // the order of the one-instance loop.
+    alignas(64) double force[kLegCount][kCpgDim][kBlockLanes];
+    for (int leg = 0; leg < kLegCount; ++leg)
         for (int k = 0; k < kCpgDim; ++k)
-            y[k] = m_lanes.cur(kY + k)[lane];
-        for (int leg = 0; leg < kLegCount; ++leg)
-            for (int k = 0; k < kCpgDim; ++k)
-                w[leg][k] = m_lanes.cur(wComponent(leg, k))[lane];
-        // Pairwise forces (Eq. 19-20): r_i^j pulls w_i towards w_j when they are further apart
-        // than D_ij in the special norm, pushes it away when closer; r_j^i = -r_i^j.
-        int pair = 0;
-        for (int i = 0; i < kLegCount; ++i) {
-            for (int j = i + 1; j < kLegCount; ++j, ++pair) {
-                double d[kCpgDim];
-                for (int k = 0; k < kCpgDim; ++k)
-                    d[k] = w[j][k] - w[i][k];
-                double quadratic = 0.0;
-                for (int r = 0; r < kCpgDim; ++r) {
-                    double row = 0.0;
-                    for (int c = 0; c < kCpgDim; ++c)
-                        row += g(r, c) * d[c];
-                    quadratic += d[r] * row;
-                }
-                const double strength =
-                    clip(std::sqrt(quadratic) - m_targetDistance[pair], -2.0, 2.0) * share;
-                for (int k = 0; k < kCpgDim; ++k) {
-                    force[i][k] += strength * d[k];
-                    force[j][k] -= strength * d[k];
-                }
+            for (std::size_t l = 0; l < n; ++l)
+                force[leg][k][l] = 0.0;
+    int pair = 0;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double *__restrict wi0 = m_lanes.cur(wComponent(i, 0)) + begin;
+        const double *__restrict wi1 = m_lanes.cur(wComponent(i, 1)) + begin;
+        const double *__restrict wi2 = m_lanes.cur(wComponent(i, 2)) + begin;
+        const double *__restrict wi3 = m_lanes.cur(wComponent(i, 3)) + begin;
+        double *__restrict fi0 = force[i][0];
+        double *__restrict fi1 = force[i][1];
+        double *__restrict fi2 = force[i][2];
+        double *__restrict fi3 = force[i][3];
+        for (int j = i + 1; j < kLegCount; ++j, ++pair) {
+            const double target = m_targetDistance[pair];
+            const double *__restrict wj0 = m_lanes.cur(wComponent(j, 0)) + begin;
+            const double *__restrict wj1 = m_lanes.cur(wComponent(j, 1)) + begin;
+            const double *__restrict wj2 = m_lanes.cur(wComponent(j, 2)) + begin;
+            const double *__restrict wj3 = m_lanes.cur(wComponent(j, 3)) + begin;
+            double *__restrict fj0 = force[j][0];
+            double *__restrict fj1 = force[j][1];
+            double *__restrict fj2 = force[j][2];
+            double *__restrict fj3 = force[j][3];
+            GAITLAB_LANE_LOOP
+            for (std::size_t l = 0; l < n; ++l) {
+                const double d0 = wj0[l] - wi0[l], d1 = wj1[l] - wi1[l], d2 = wj2[l] - wi2[l],
+                             d3 = wj3[l] - wi3[l];
+                // (G d)_r summed over c in order. A row sum could only differ from the
+                // formula's 0 + ... in the sign of a zero, which the +0 start of the
+                // quadratic form absorbs.
+                const double row0 = g00 * d0 + g01 * d1 + g02 * d2 + g03 * d3;
+                const double row1 = g10 * d0 + g11 * d1 + g12 * d2 + g13 * d3;
+                const double row2 = g20 * d0 + g21 * d1 + g22 * d2 + g23 * d3;
+                const double row3 = g30 * d0 + g31 * d1 + g32 * d2 + g33 * d3;
+                const double quadratic = 0.0 + d0 * row0 + d1 * row1 + d2 * row2 + d3 * row3;
+                const double strength = clip(std::sqrt(quadratic) - target, -2.0, 2.0) * share;
+                const double r0 = strength * d0, r1 = strength * d1, r2 = strength * d2,
+                             r3 = strength * d3;
+                fi0[l] += r0;
+                fi1[l] += r1;
+                fi2[l] += r2;
+                fi3[l] += r3;
+                fj0[l] -= r0;
+                fj1[l] -= r1;
+                fj2[l] -= r2;
+                fj3[l] -= r3;
             }
         }
-        // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
-        for (int leg = 0; leg < kLegCount; ++leg) {
-            double toY[kCpgDim], distance2 = 0.0;
-            for (int k = 0; k < kCpgDim; ++k) {
-                toY[k] = y[k] - w[leg][k];
-                distance2 += toY[k] * toY[k];
-            }
-            const double distance = std::sqrt(distance2);
-            const double eps = m_lanes.cur(kEps + leg)[lane];
-            const double c = bump(distance / eps);
-            for (int k = 0; k < kCpgDim; ++k)
-                m_lanes.next(wComponent(leg, k))[lane] =
-                    w[leg][k] + dt * eta * (c * toY[k] + (1.0 - c) * force[leg][k]);
-            m_lanes.next(kEps + leg)[lane] = eps + dt * vicinityRate(distance, eps, m_settings);
+    }
+
+    // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
+    const double *__restrict y0 = m_lanes.cur(kY + 0) + begin;
+    const double *__restrict y1 = m_lanes.cur(kY + 1) + begin;
+    const double *__restrict y2 = m_lanes.cur(kY + 2) + begin;
+    const double *__restrict y3 = m_lanes.cur(kY + 3) + begin;
+    const double psi = m_settings.psi, sigma = m_settings.sigma, rho = m_settings.rho;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        const double *__restrict w0 = m_lanes.cur(wComponent(leg, 0)) + begin;
+        const double *__restrict w1 = m_lanes.cur(wComponent(leg, 1)) + begin;
+        const double *__restrict w2 = m_lanes.cur(wComponent(leg, 2)) + begin;
+        const double *__restrict w3 = m_lanes.cur(wComponent(leg, 3)) + begin;
+        const double *__restrict eps = m_lanes.cur(kEps + leg) + begin;
+        double *__restrict wn0 = m_lanes.next(wComponent(leg, 0)) + begin;
+        double *__restrict wn1 = m_lanes.next(wComponent(leg, 1)) + begin;
+        double *__restrict wn2 = m_lanes.next(wComponent(leg, 2)) + begin;
+        double *__restrict wn3 = m_lanes.next(wComponent(leg, 3)) + begin;
+        double *__restrict epsNext = m_lanes.next(kEps + leg) + begin;
+        const double *__restrict f0 = force[leg][0];
+        const double *__restrict f1 = force[leg][1];
+        const double *__restrict f2 = force[leg][2];
+        const double *__restrict f3 = force[leg][3];
+        GAITLAB_LANE_LOOP
+        for (std::size_t l = 0; l < n; ++l) {
+            const double t0 = y0[l] - w0[l], t1 = y1[l] - w1[l], t2 = y2[l] - w2[l],
+                         t3 = y3[l] - w3[l];
+            // Squares are never -0, so starting the sum at the first one is exact.
+            const double distance = std::sqrt(t0 * t0 + t1 * t1 + t2 * t2 + t3 * t3);
+            const double e = eps[l];
+            const double ratio = distance / e;
+            const double c = bump(ratio);
+            const double keep = 1.0 - c;
+            wn0[l] = w0[l] + rate * (c * t0 + keep * f0[l]);
+            wn1[l] = w1[l] + rate * (c * t1 + keep * f1[l]);
+            wn2[l] = w2[l] + rate * (c * t2 + keep * f2[l]);
+            wn3[l] = w3[l] + rate * (c * t3 + keep * f3[l]);
+            // vicinityRate() with the settings in registers.
+            const double x = clip(ratio, 0.0, 1.0) - 0.5;
+            const double cube = psi * x * x * x;
+            epsNext[l] = e + dt * (cube < 0.0 ? sigma * cube : rho * e * e * cube);
         }
     }
 }

@@ -22,7 +22,7 @@ public:
     const SpecialNorm &specialNorm() const { return m_norm; }
 
 protected:
-    void computeNext() override;
+    void computeNext(std::size_t begin, std::size_t end) override;
     void initialiseLane(std::size_t lane, SeededRandom &random) override;
     void gatherLane(std::size_t lane, LearnerState &state) const override;
     void scatterLane(std::size_t lane, const LearnerState &state) override;
@@ -30,7 +30,7 @@ protected:
     void parametersChanged() override;
 
 private:
-    void stepWeights();
+    void stepWeights(std::size_t begin, std::size_t end);
 
     SpecialNorm m_norm;
     Settings m_normSettings; // the CPG settings m_norm was fitted for

@@ -12,47 +12,50 @@
 
 namespace gaitlab {
 
-void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time)
+GAITLAB_LANE_KERNEL
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time,
+                        std::size_t begin, std::size_t end)
 {
     using B = PhaseLearnerBatch;
-    const std::size_t n = lanes.lanes();
+    const std::size_t n = end - begin;
     const double dt = settings.dt;
     const double eta = learningRate(time, settings);
     const PhaseEstimatorParameters clock{dt, settings.kappa, settings.a0, settings.sigThreshold,
                                          settings.sigGain};
-    const double *__restrict y0 = lanes.cur(B::kY + 0);
-    const double *__restrict y1 = lanes.cur(B::kY + 1);
-    const double *__restrict y2 = lanes.cur(B::kY + 2);
-    const double *__restrict y3 = lanes.cur(B::kY + 3);
-    const double *__restrict yn0 = lanes.next(B::kY + 0);
-    const double *__restrict yn1 = lanes.next(B::kY + 1);
-    const double *__restrict yn2 = lanes.next(B::kY + 2);
-    const double *__restrict yn3 = lanes.next(B::kY + 3);
-    const double *__restrict w0 = lanes.cur(B::kWSig + 0);
-    const double *__restrict w1 = lanes.cur(B::kWSig + 1);
-    const double *__restrict w2 = lanes.cur(B::kWSig + 2);
-    const double *__restrict w3 = lanes.cur(B::kWSig + 3);
-    double *__restrict wn0 = lanes.next(B::kWSig + 0);
-    double *__restrict wn1 = lanes.next(B::kWSig + 1);
-    double *__restrict wn2 = lanes.next(B::kWSig + 2);
-    double *__restrict wn3 = lanes.next(B::kWSig + 3);
-    const double *__restrict eps = lanes.cur(B::kEpsSig);
-    double *__restrict epsNext = lanes.next(B::kEpsSig);
-    const double *__restrict p = lanes.cur(B::kP);
-    double *__restrict pNext = lanes.next(B::kP);
-    const double *__restrict a = lanes.cur(B::kA);
-    double *__restrict aNext = lanes.next(B::kA);
-    const double *__restrict started = lanes.cur(B::kStarted);
-    double *__restrict startedNext = lanes.next(B::kStarted);
-    const double *__restrict resets = lanes.cur(B::kResets);
-    double *__restrict resetsNext = lanes.next(B::kResets);
-    const double *__restrict s = lanes.cur(B::kS);
-    double *__restrict sNext = lanes.next(B::kS);
-    const double *__restrict sPrev = lanes.cur(B::kSPrev);
-    double *__restrict sPrevNext = lanes.next(B::kSPrev);
-    const double *__restrict sPrev2 = lanes.cur(B::kSPrev2);
-    double *__restrict sPrev2Next = lanes.next(B::kSPrev2);
+    const double *__restrict y0 = lanes.cur(B::kY + 0) + begin;
+    const double *__restrict y1 = lanes.cur(B::kY + 1) + begin;
+    const double *__restrict y2 = lanes.cur(B::kY + 2) + begin;
+    const double *__restrict y3 = lanes.cur(B::kY + 3) + begin;
+    const double *__restrict yn0 = lanes.next(B::kY + 0) + begin;
+    const double *__restrict yn1 = lanes.next(B::kY + 1) + begin;
+    const double *__restrict yn2 = lanes.next(B::kY + 2) + begin;
+    const double *__restrict yn3 = lanes.next(B::kY + 3) + begin;
+    const double *__restrict w0 = lanes.cur(B::kWSig + 0) + begin;
+    const double *__restrict w1 = lanes.cur(B::kWSig + 1) + begin;
+    const double *__restrict w2 = lanes.cur(B::kWSig + 2) + begin;
+    const double *__restrict w3 = lanes.cur(B::kWSig + 3) + begin;
+    double *__restrict wn0 = lanes.next(B::kWSig + 0) + begin;
+    double *__restrict wn1 = lanes.next(B::kWSig + 1) + begin;
+    double *__restrict wn2 = lanes.next(B::kWSig + 2) + begin;
+    double *__restrict wn3 = lanes.next(B::kWSig + 3) + begin;
+    const double *__restrict eps = lanes.cur(B::kEpsSig) + begin;
+    double *__restrict epsNext = lanes.next(B::kEpsSig) + begin;
+    const double *__restrict p = lanes.cur(B::kP) + begin;
+    double *__restrict pNext = lanes.next(B::kP) + begin;
+    const double *__restrict a = lanes.cur(B::kA) + begin;
+    double *__restrict aNext = lanes.next(B::kA) + begin;
+    const double *__restrict started = lanes.cur(B::kStarted) + begin;
+    double *__restrict startedNext = lanes.next(B::kStarted) + begin;
+    const double *__restrict resets = lanes.cur(B::kResets) + begin;
+    double *__restrict resetsNext = lanes.next(B::kResets) + begin;
+    const double *__restrict s = lanes.cur(B::kS) + begin;
+    double *__restrict sNext = lanes.next(B::kS) + begin;
+    const double *__restrict sPrev = lanes.cur(B::kSPrev) + begin;
+    double *__restrict sPrevNext = lanes.next(B::kSPrev) + begin;
+    const double *__restrict sPrev2 = lanes.cur(B::kSPrev2) + begin;
+    double *__restrict sPrev2Next = lanes.next(B::kSPrev2) + begin;
 
+    GAITLAB_LANE_LOOP
     for (std::size_t i = 0; i < n; ++i) {
         // w_sig and its vicinity (Eq. 39-43).
         const double d0 = y0[i] - w0[i], d1 = y1[i] - w1[i], d2 = y2[i] - w2[i],

@@ -1,1 +1,4 @@
-#
+# Benchmarks: built, not run by CTest.
+find_package(benchmark REQUIRED)
+add_executable(bench_learnerstep bench_learnerstep.cpp)
+target_link_libraries(bench_learnerstep PRIVATE gaitlab_core benchmark::benchmark)

@@ -16,9 +16,11 @@ struct PulseRun
     double resets = 0.0;
     double a = 0.0;
     std::vector<double> pBeforeReset;
+    std::vector<int> resetIterations;
 };
 
-// Drives the phase learner with a clean pulse train of the given period (in iterations).
+// Drives the phase learner with a clean pulse train of the given period (in iterations):
+// s peaks at 1 exactly at iterations k * period - 17.
 PulseRun drive(double periodIterations, int iterations)
 {
     const PhaseEstimatorParameters parameters{0.01, 0.02, -0.4, 0.9, 10.0};
@@ -26,16 +28,19 @@ PulseRun drive(double periodIterations, int iterations)
         return std::exp(-40.0 * (1.0 - std::cos(kTwoPi * (i + 17) / periodIterations)));
     };
     PulseRun run;
+    // The pulses whose peak falls inside (1, iterations - 1), from the known period.
+    for (int k = 1; k * periodIterations - 17 < iterations - 1; ++k)
+        if (k * periodIterations - 17 > 1)
+            ++run.pulses;
     double p = 0.0, a = 0.0, started = 0.0;
     for (int i = 2; i < iterations; ++i) {
-        const double s2 = signal(i - 2), s1 = signal(i - 1), s0 = signal(i);
-        if (s2 <= s1 && s1 > s0 && s1 > 0.95)
-            ++run.pulses;
         const double before = run.resets;
         const double pBefore = p + parameters.dt * a;
-        phaseEstimatorStep(p, a, started, run.resets, s2, s1, s0, parameters);
+        phaseEstimatorStep(p, a, started, run.resets, signal(i - 2), signal(i - 1), signal(i),
+                           parameters);
         if (run.resets != before) {
             EXPECT_EQ(p, 1.0);
+            run.resetIterations.push_back(i);
             if (run.resets > 1.0)
                 run.pBeforeReset.push_back(pBefore);
         }
@@ -57,6 +62,11 @@ TEST_P(PhaseEstimatorTest, OneResetPerPulseAndConvergesToMinusOneOverT)
     const double period = periodIterations * 0.01;
     ASSERT_GT(run.pulses, 100);
     EXPECT_EQ(run.resets, run.pulses);
+    // Every gap between resets is the period, to the iteration.
+    for (std::size_t k = 1; k < run.resetIterations.size(); ++k) {
+        const int gap = run.resetIterations[k] - run.resetIterations[k - 1];
+        EXPECT_LE(std::fabs(gap - periodIterations), 1.0) << "gap " << k;
+    }
     EXPECT_NEAR(run.a, -1.0 / period, 0.02 / period);
     // p(t-) at the resets tends to 0: the last ten are all within 0.02 (one iteration of
     // a non-integer period moves p(t-) by about 1/222).

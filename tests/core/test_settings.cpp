@@ -91,3 +91,19 @@ TEST(Settings, ParsesDphiForms)
     EXPECT_FALSE(parseDphi("1.0x").has_value());
     EXPECT_FALSE(parseDphi("pix").has_value());
 }
+
+// Settings is all doubles; the table must have a row for every one of them, each field once.
+TEST(Settings, TableCoversEveryField)
+{
+    EXPECT_EQ(parameterTable().size() * sizeof(double), sizeof(Settings));
+    Settings marked;
+    double *first = reinterpret_cast<double *>(&marked);
+    for (std::size_t k = 0; k < sizeof(Settings) / sizeof(double); ++k)
+        first[k] = -12345.0;
+    for (const ParameterInfo &info : parameterTable()) {
+        EXPECT_EQ(marked.*info.field, -12345.0) << info.key << " appears twice";
+        marked.*info.field = 0.0;
+    }
+    for (std::size_t k = 0; k < sizeof(Settings) / sizeof(double); ++k)
+        EXPECT_EQ(first[k], 0.0) << "field " << k << " has no row";
+}
