@@ -148,9 +148,10 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     }
     constexpr std::int64_t maxCount = std::numeric_limits<std::int64_t>::max() / 4;
     if (parser.isSet(seed)) {
-        const auto parsed = parseCount(parser.value(seed), 0, maxCount);
+        const auto parsed =
+            parseCount(parser.value(seed), 0, std::numeric_limits<std::int64_t>::max());
         if (!parsed)
-            return fail(QStringLiteral("--seed '%1' must be a whole number >= 0")
+            return fail(QStringLiteral("--seed '%1' must be a whole number in [0, 2^63)")
                             .arg(parser.value(seed)));
         args.seed = static_cast<std::uint64_t>(*parsed);
     }

@@ -92,12 +92,17 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     }
     Progress progress(err, args.iterations);
     const std::int64_t chunk = args.tracePath.isEmpty() ? 10000 : args.every;
+    std::int64_t traced = 0;
     while (learner.iteration() < args.iterations && !learner.divergence()) {
         const std::int64_t n = std::min(chunk, args.iterations - learner.iteration());
         learner.step(n);
-        if (!args.tracePath.isEmpty() && learner.iteration() % args.every == 0 &&
-            !learner.divergence())
+        // Every K-th state, and the last one (also when a divergence stopped the run early).
+        const bool last = learner.iteration() == args.iterations || learner.divergence();
+        if (!args.tracePath.isEmpty() && learner.iteration() != traced &&
+            (learner.iteration() % args.every == 0 || last)) {
+            traced = learner.iteration();
             traceOut << QString::fromStdString(stateCsvRow(learner.state())) << "\n";
+        }
         progress.update(learner.iteration());
     }
     if (!args.tracePath.isEmpty()) {

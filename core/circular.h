@@ -20,7 +20,7 @@ inline double circularDifference(double x)
 {
     if (x > kPi)
         return x - kTwoPi;
-    if (x < -kPi)
+    if (x <= -kPi)
         return x + kTwoPi;
     return x;
 }

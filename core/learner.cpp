@@ -48,6 +48,8 @@ std::int64_t Learner::step(std::int64_t n)
     std::int64_t done = 0;
     for (; done < n && !divergence(); ++done) {
         m_batch->step();
+        if (divergence())
+            break; // the step was undone: the state is the one before it
         const Vec4 y = m_batch->cpgState(0);
         m_period.feed(y[0] - y[1], m_batch->time());
     }

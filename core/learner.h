@@ -31,7 +31,7 @@ public:
     void reset(std::uint64_t seed);
     void reset() { reset(m_seed); }
 
-    // Steps up to n iterations; stops early (returning the count done) once diverged.
+    // Steps up to n iterations; stops early once diverged. Returns the iterations advanced.
     std::int64_t step(std::int64_t n = 1);
 
     const LearnerState &state() const;

@@ -43,7 +43,11 @@ void LearnerBatch::reset(const std::vector<std::uint64_t> &seeds)
     m_divergedCount = 0;
     for (std::size_t lane = 0; lane < size(); ++lane) {
         m_divergence[lane].reset();
-        SeededRandom random(lane < seeds.size() ? seeds[lane] : seeds.back() + lane);
+        // Seeds missing from the list continue it: seed of the last one + the lane's offset.
+        const std::uint64_t seed = lane < seeds.size() ? seeds[lane]
+                                   : seeds.empty()     ? lane
+                                                       : seeds.back() + (lane - seeds.size() + 1);
+        SeededRandom random(seed);
         // Always draw the noise so that the draws that follow do not depend on its size.
         for (int k = 0; k < kCpgDim; ++k)
             m_lanes.at(kY + k, lane) =
@@ -65,7 +69,9 @@ void LearnerBatch::step()
         checkFinite(begin, end);
     }
     m_lanes.commit();
-    ++m_iteration;
+    // Once every instance has diverged, nothing moves: the clock stays at the last finite state.
+    if (m_divergedCount < n)
+        ++m_iteration;
 }
 
 void LearnerBatch::run(std::int64_t iterations)

@@ -1,5 +1,6 @@
 #include "specialnorm.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "matsuoka.h"
@@ -48,14 +49,18 @@ SpecialNorm SpecialNorm::fromSamples(const std::vector<Vec4> &samples)
 SpecialNorm SpecialNorm::fromCpg(const Settings &settings)
 {
     const MatsuokaParameters cpg = MatsuokaParameters::from(settings);
+    const auto settle = static_cast<long>(std::ceil(kSettleTime / settings.dt - 1e-9));
+    const long stride =
+        std::max(1L, std::lround(kSampleTime / (kSampleCount * settings.dt)));
     Vec4 y = kMatsuokaInitialState;
-    for (int i = 0; i < kSettleIterations; ++i)
+    for (long i = 0; i < settle; ++i)
         y = matsuokaStep(y, cpg, settings.dt);
     std::vector<Vec4> samples;
     samples.reserve(kSampleCount);
     for (int i = 0; i < kSampleCount; ++i) {
         samples.push_back(y);
-        y = matsuokaStep(y, cpg, settings.dt);
+        for (long k = 0; k < stride; ++k)
+            y = matsuokaStep(y, cpg, settings.dt);
     }
     return fromSamples(samples);
 }

@@ -15,7 +15,10 @@ namespace gaitlab {
 class SpecialNorm
 {
 public:
-    static constexpr int kSettleIterations = 2000;
+    // In CPG time units, so the fit sees the same stretch of the cycle at every dt: 20 time
+    // units to settle (about 9 periods), then 3000 states spread over 30 (about 13 periods).
+    static constexpr double kSettleTime = 20.0;
+    static constexpr double kSampleTime = 30.0;
     static constexpr int kSampleCount = 3000;
     static constexpr double kMinimumAxis = 1e-3;
 
@@ -24,6 +27,7 @@ public:
     // Algorithm 1 on the raw points (erratum E5: not centred). The points are copied.
     static SpecialNorm fromSamples(const std::vector<Vec4> &samples);
     // Runs the CPG from its initial state, lets it settle, and fits the norm to 3000 states.
+    // At dt = 0.01 these are 3000 consecutive iterations; at smaller dt every k-th.
     static SpecialNorm fromCpg(const Settings &settings);
 
     double norm(const Vec4 &v) const;

@@ -129,7 +129,7 @@ void SpecialNormLearnerBatch::stepWeights(std::size_t begin, std::size_t end)
     const double *__restrict y1 = m_lanes.cur(kY + 1) + begin;
     const double *__restrict y2 = m_lanes.cur(kY + 2) + begin;
     const double *__restrict y3 = m_lanes.cur(kY + 3) + begin;
-    const double psi = m_settings.psi, sigma = m_settings.sigma, rho = m_settings.rho;
+    const VicinityParameters vicinity = VicinityParameters::from(m_settings);
     for (int leg = 0; leg < kLegCount; ++leg) {
         const double *__restrict w0 = m_lanes.cur(wComponent(leg, 0)) + begin;
         const double *__restrict w1 = m_lanes.cur(wComponent(leg, 1)) + begin;
@@ -152,17 +152,13 @@ void SpecialNormLearnerBatch::stepWeights(std::size_t begin, std::size_t end)
             // Squares are never -0, so starting the sum at the first one is exact.
             const double distance = std::sqrt(t0 * t0 + t1 * t1 + t2 * t2 + t3 * t3);
             const double e = eps[l];
-            const double ratio = distance / e;
-            const double c = bump(ratio);
+            const double c = bump(distance / e);
             const double keep = 1.0 - c;
             wn0[l] = w0[l] + rate * (c * t0 + keep * f0[l]);
             wn1[l] = w1[l] + rate * (c * t1 + keep * f1[l]);
             wn2[l] = w2[l] + rate * (c * t2 + keep * f2[l]);
             wn3[l] = w3[l] + rate * (c * t3 + keep * f3[l]);
-            // vicinityRate() with the settings in registers.
-            const double x = clip(ratio, 0.0, 1.0) - 0.5;
-            const double cube = psi * x * x * x;
-            epsNext[l] = e + dt * (cube < 0.0 ? sigma * cube : rho * e * e * cube);
+            epsNext[l] = nextRadius(e, vicinityRate(distance, e, vicinity), dt);
         }
     }
 }
@@ -191,6 +187,9 @@ void SpecialNormLearnerBatch::scatterLane(std::size_t lane, const LearnerState &
 
 const char *SpecialNormLearnerBatch::componentName(int component) const
 {
+    // A CPG that does not oscillate at these settings leaves no cycle to fit the norm to.
+    if (!m_norm.metric().allFinite())
+        return "G (special norm: the CPG diverges at this dt)";
     if (component < kW)
         return "y";
     if (component < kEps)

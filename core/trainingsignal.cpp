@@ -20,6 +20,7 @@ void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time
     const std::size_t n = end - begin;
     const double dt = settings.dt;
     const double eta = learningRate(time, settings);
+    const VicinityParameters vicinity = VicinityParameters::from(settings);
     const PhaseEstimatorParameters clock{dt, settings.kappa, settings.a0, settings.sigThreshold,
                                          settings.sigGain};
     const double *__restrict y0 = lanes.cur(B::kY + 0) + begin;
@@ -68,7 +69,7 @@ void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time
         wn1[i] = v1;
         wn2[i] = v2;
         wn3[i] = v3;
-        epsNext[i] = eps[i] + dt * vicinityRate(distance, eps[i], settings);
+        epsNext[i] = nextRadius(eps[i], vicinityRate(distance, eps[i], vicinity), dt);
 
         double pi = p[i], ai = a[i], startedi = started[i], resetsi = resets[i];
         phaseEstimatorStep(pi, ai, startedi, resetsi, sPrev2[i], sPrev[i], s[i], clock);

@@ -25,7 +25,7 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CircularDifferenceTest,
     ::testing::Values(CircularCase{1.5 * kPi, -0.5 * kPi}, CircularCase{-1.5 * kPi, 0.5 * kPi},
                       CircularCase{0.0, 0.0}, CircularCase{0.25 * kPi, 0.25 * kPi},
-                      CircularCase{-0.25 * kPi, -0.25 * kPi}, CircularCase{kPi, kPi},
+                      CircularCase{-0.25 * kPi, -0.25 * kPi}, CircularCase{kPi, kPi}, CircularCase{-kPi, kPi},
                       CircularCase{1.9 * kPi, -0.1 * kPi}, CircularCase{-1.9 * kPi, 0.1 * kPi},
                       CircularCase{1.0001 * kPi, -0.9999 * kPi}));
 

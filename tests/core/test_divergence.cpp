@@ -72,9 +72,9 @@ TEST_P(DivergingSettings, StopsReportsKeepsTheLastFiniteStateAndResets)
     EXPECT_LE(report.iteration, done);
 
     // The report names the step that diverged (0-based, the one from iteration N to N + 1);
-    // the steps done count it, and the state kept holds the values from before it: those of
-    // a twin run stopped just short of it.
-    EXPECT_EQ(done, report.iteration + 1);
+    // that step is undone, so the steps done stop short of it and the state kept holds the
+    // values from before it: those of a twin run stopped just short of it.
+    EXPECT_EQ(done, report.iteration);
     const LearnerState kept = learner.state();
     EXPECT_TRUE(finite(kept));
     EXPECT_EQ(learner.iteration(), done);

@@ -91,3 +91,48 @@ TEST(StateCsv, OneColumnPerQuantity)
     EXPECT_EQ(row.rfind("10,", 0), 0u);
     EXPECT_NE(header.find(",a,"), std::string::npos);
 }
+
+// The ends of the validated ranges: one Euler step of shrinking can exceed the radius, which
+// must stay a positive radius (SPEC §4) rather than run off below zero.
+TEST(Learner, VicinityRadiiStayPositiveAtTheEndsOfTheRanges)
+{
+    for (Method method : {Method::Snm, Method::Plm}) {
+        for (const char *key : {"psi", "sigma"}) {
+            Settings settings;
+            settings.*(findParameter(key)->field) = findParameter(key)->max;
+            Learner learner(method, settings, kPi, 1);
+            learner.step(5000);
+            ASSERT_FALSE(learner.divergence().has_value()) << key;
+            const LearnerState &s = learner.state();
+            if (method == Method::Snm) {
+                for (double eps : s.eps)
+                    EXPECT_GT(eps, 0.0) << key;
+            } else {
+                EXPECT_GT(s.epsSig, 0.0) << key;
+            }
+        }
+    }
+}
+
+TEST(Learner, ClockStopsAtTheLastFiniteState)
+{
+    Settings settings;
+    settings.dt = 0.5;
+    settings.gamma = 0.01;
+    Learner learner(Method::Plm, settings, kPi, 1);
+    learner.step(1000);
+    ASSERT_TRUE(learner.divergence().has_value());
+    EXPECT_EQ(learner.iteration(), learner.divergence()->iteration);
+    EXPECT_EQ(learner.state().iteration, learner.divergence()->iteration);
+}
+
+TEST(Learner, SpecialNormOfADivergingCpgIsNamed)
+{
+    Settings settings;
+    settings.dt = 0.5;
+    Learner learner(Method::Snm, settings, kPi, 1);
+    learner.step(100);
+    ASSERT_TRUE(learner.divergence().has_value());
+    EXPECT_NE(learner.divergence()->quantity.find("special norm"), std::string::npos)
+        << learner.divergence()->quantity;
+}

@@ -78,3 +78,27 @@ TEST(SpecialNorm, MatsuokaCycleHasNormNearOne)
     EXPECT_GT(minNorm, 0.5);
     EXPECT_LT(maxNorm, 1.5);
 }
+
+// The fit sees the same stretch of cycle whatever dt is: at the smallest validated step the
+// cycle still lies near the norm's unit sphere.
+TEST(SpecialNorm, FitDoesNotDependOnTheStepSize)
+{
+    for (double dt : {0.02, 0.01, 1e-3, 1e-4}) {
+        Settings settings;
+        settings.dt = dt;
+        const SpecialNorm norm = SpecialNorm::fromCpg(settings);
+        const MatsuokaParameters cpg = MatsuokaParameters::from(settings);
+        Vec4 y = kMatsuokaInitialState;
+        const int settle = static_cast<int>(30.0 / dt);
+        for (int i = 0; i < settle; ++i)
+            y = matsuokaStep(y, cpg, dt);
+        double lo = 1e9, hi = 0.0;
+        for (int i = 0; i < static_cast<int>(2.3 / dt); ++i) {
+            y = matsuokaStep(y, cpg, dt);
+            lo = std::min(lo, norm.norm(y));
+            hi = std::max(hi, norm.norm(y));
+        }
+        EXPECT_GT(lo, 0.5) << "dt " << dt;
+        EXPECT_LT(hi, 1.5) << "dt " << dt;
+    }
+}
