@@ -13,3 +13,21 @@ qt_add_executable(gaitlab-cli
 )
 target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)
 set_target_properties(gaitlab-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
+
+# The window (issue 4): the main window is a library so that the widget tests drive it too.
+if(GAITLAB_BUILD_GUI)
+    add_library(gaitlab_window STATIC
+        mainwindow.cpp mainwindow.h
+    )
+    target_include_directories(gaitlab_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(gaitlab_window PUBLIC gaitlab_widgets Qt6::Widgets)
+    target_compile_options(gaitlab_window PRIVATE -Wall -Wextra)
+
+    qt_add_executable(gaitlab
+        main.cpp
+        ../resources/gaitlab.qrc
+    )
+    set_target_properties(gaitlab PROPERTIES AUTORCC ON WIN32_EXECUTABLE ON MACOSX_BUNDLE OFF)
+    target_compile_definitions(gaitlab PRIVATE PROJECT_VERSION="${PROJECT_VERSION}")
+    target_link_libraries(gaitlab PRIVATE gaitlab_window gaitlab_widgets gaitlab_core Qt6::Widgets)
+endif()

@@ -1,1 +1,25 @@
-# Qt views and panels (issue 4).
+# Qt views and panels (issue 4): each view its own class, reading a Simulation.
+add_library(gaitlab_widgets STATIC
+    autosave.cpp autosave.h
+    chartstyle.h
+    decimatedhistory.h
+    gaitdiagram.cpp gaitdiagram.h
+    hexapodview.cpp hexapodview.h
+    legpalette.h
+    limitcycleview.cpp limitcycleview.h
+    messagebanner.cpp messagebanner.h
+    metricspanel.cpp metricspanel.h
+    parameterpanel.cpp parameterpanel.h
+    phasecircleview.cpp phasecircleview.h
+    phasespeedchart.cpp phasespeedchart.h
+    pulsechart.cpp pulsechart.h
+    pulsepeakchart.cpp pulsepeakchart.h
+    ringbuffer.h
+    sessionfile.cpp sessionfile.h
+    simulation.cpp simulation.h
+    sweeppanel.cpp sweeppanel.h
+    viewexporter.cpp viewexporter.h
+)
+target_include_directories(gaitlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaitlab_widgets PUBLIC gaitlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)
+target_compile_options(gaitlab_widgets PRIVATE -Wall -Wextra)

@@ -1,1 +1,35 @@
-#
+# Qt Test widget tests, run offscreen: one executable per view or panel.
+function(gaitlab_widget_test name)
+    add_executable(${name} ${ARGN} widgettesting.h)
+    target_link_libraries(${name} PRIVATE gaitlab_widgets Qt6::Test Qt6::Widgets Qt6::Charts Qt6::Svg)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT QT_QPA_PLATFORM=offscreen
+        LABELS widgets TIMEOUT 120)
+endfunction()
+
+gaitlab_widget_test(tst_histories tst_histories.cpp)
+gaitlab_widget_test(tst_sweeppanel tst_sweeppanel.cpp)
+gaitlab_widget_test(tst_simulation tst_simulation.cpp)
+gaitlab_widget_test(tst_phasecircleview tst_phasecircleview.cpp)
+gaitlab_widget_test(tst_limitcycleview tst_limitcycleview.cpp)
+gaitlab_widget_test(tst_pulsechart tst_pulsechart.cpp)
+gaitlab_widget_test(tst_hexapodview tst_hexapodview.cpp)
+gaitlab_widget_test(tst_gaitdiagram tst_gaitdiagram.cpp)
+gaitlab_widget_test(tst_parameterpanel tst_parameterpanel.cpp)
+gaitlab_widget_test(tst_viewexporter tst_viewexporter.cpp)
+
+# The main window: sessions, the timer path, divergence.
+gaitlab_widget_test(tst_mainwindow tst_mainwindow.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
+target_link_libraries(tst_mainwindow PRIVATE gaitlab_window)
+set_target_properties(tst_mainwindow PROPERTIES AUTORCC ON)
+
+# Session files, presets and autosave (issues 4 and 6).
+foreach(test test_sessionfile test_autosave)
+    add_executable(${test} ${test}.cpp)
+    target_link_libraries(${test} PRIVATE gaitlab_widgets Qt6::Test)
+    add_test(NAME ${test} COMMAND ${test})
+    set_tests_properties(${test} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen LABELS widgets)
+endforeach()
+target_compile_definitions(test_sessionfile PRIVATE
+    GAITLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -1,0 +1,272 @@
+#include <cmath>
+
+#include <QDir>
+#include <QFile>
+#include <QImageReader>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "mainwindow.h"
+#include "messagebanner.h"
+#include "parameterpanel.h"
+#include "pulsechart.h"
+#include "sessionfile.h"
+#include "simulation.h"
+#include "statecsv.h"
+#include "viewexporter.h"
+
+using namespace gaitlab;
+
+namespace {
+
+QStringList g_warnings;
+QtMessageHandler g_previous = nullptr;
+
+// Every warning fails the test that caused it; the one message the offscreen platform plugin
+// prints for every top-level window is not the program's.
+void failOnWarnings(QtMsgType type, const QMessageLogContext &context, const QString &message)
+{
+    if (type != QtDebugMsg && type != QtInfoMsg &&
+        !message.contains(QLatin1String("does not support propagateSizeHints")))
+        g_warnings.append(message);
+    if (g_previous)
+        g_previous(type, context, message);
+}
+
+std::string row(const Simulation &sim) { return stateCsvRow(sim.state()); }
+
+} // namespace
+
+// The main window: the timer path, sessions, presets, export and the divergence pause, with
+// a message handler that fails on any warning.
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void cleanup();
+    void runsThousandIterationsThroughItsTimerAndCloses();
+    void sessionSaveLoadGivesTheSameState();
+    void badSessionFileKeepsTheState_data();
+    void badSessionFileKeepsTheState();
+    void presetsLoad_data();
+    void presetsLoad();
+    void divergencePausesWithABanner();
+    void exportsTracesAndTheWindow();
+
+private:
+    QTemporaryDir m_dir;
+};
+
+void TestMainWindow::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QVERIFY(m_dir.isValid());
+    g_previous = qInstallMessageHandler(failOnWarnings);
+}
+
+void TestMainWindow::cleanup()
+{
+    const QStringList warnings = g_warnings;
+    g_warnings.clear();
+    if (!warnings.isEmpty())
+        QFAIL(qPrintable(QStringLiteral("warnings: ") + warnings.join(QStringLiteral(" | "))));
+}
+
+void TestMainWindow::runsThousandIterationsThroughItsTimerAndCloses()
+{
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Simulation *sim = window.simulation();
+    QSignalSpy frames(sim, &Simulation::stateAdvanced);
+    sim->setSpeed(100.0);
+    QTest::mouseClick(window.parameterPanel()->playButton(), Qt::LeftButton);
+    QVERIFY(sim->isRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(sim->iteration() >= 1000, 60000);
+    QTest::mouseClick(window.parameterPanel()->playButton(), Qt::LeftButton);
+    QVERIFY(!sim->isRunning());
+    QVERIFY(frames.count() >= 2);
+    // The views followed: the pulse chart ends at the learner's current time.
+    QCOMPARE(window.pulseChart()->pulseSeries(0)->points().last().x(), sim->state().time);
+    QVERIFY(window.close());
+    QVERIFY(!window.isVisible());
+}
+
+void TestMainWindow::sessionSaveLoadGivesTheSameState()
+{
+    const QString path = m_dir.filePath(QStringLiteral("roundtrip.gaitlab"));
+    std::string continued;
+    Session saved;
+    {
+        MainWindow window;
+        Simulation *sim = window.simulation();
+        QVERIFY(sim->setDphi(kPi / 3.0).isEmpty());
+        Settings settings = sim->settings();
+        settings.mu = 4.25;
+        QVERIFY(sim->setSettings(settings).isEmpty());
+        sim->step(1234);
+        QString error;
+        QVERIFY2(window.saveSession(path, &error), qPrintable(error));
+        saved = window.currentSession();
+        sim->step(500);
+        continued = row(*sim);
+    }
+    MainWindow window;
+    Simulation *sim = window.simulation();
+    QString error;
+    QVERIFY2(window.openSession(path, &error), qPrintable(error));
+    QCOMPARE(sim->method(), saved.method);
+    QCOMPARE(sim->dphi(), saved.dphi);
+    QCOMPARE(sim->seed(), saved.seed);
+    QCOMPARE(sim->settings().mu, 4.25);
+    QCOMPARE(row(*sim), stateCsvRow(*saved.state));
+    // And it carries on exactly as the original did.
+    sim->step(500);
+    QCOMPARE(row(*sim), continued);
+}
+
+void TestMainWindow::badSessionFileKeepsTheState_data()
+{
+    QTest::addColumn<QByteArray>("content");
+    QTest::newRow("garbage") << QByteArray("\x89PNG\r\n\x1a\n not json at all");
+    QTest::newRow("truncated") << QByteArray("{\"format\": \"gaitlab-session\", \"version\": 1, \"meth");
+    QTest::newRow("foreign json") << QByteArray("{\"format\": \"something-else\", \"version\": 1}");
+    QTest::newRow("empty") << QByteArray();
+    QTest::newRow("dt out of range")
+        << QByteArray("{\"format\": \"gaitlab-session\", \"version\": 1, \"method\": \"plm\", "
+                      "\"dphi\": 1.0, \"seed\": \"3\", \"settings\": {\"dt\": 7}}");
+    QTest::newRow("dphi out of range")
+        << QByteArray("{\"format\": \"gaitlab-session\", \"version\": 1, \"method\": \"plm\", "
+                      "\"dphi\": 9.0, \"seed\": \"3\"}");
+}
+
+void TestMainWindow::badSessionFileKeepsTheState()
+{
+    QFETCH(QByteArray, content);
+    const QString path = m_dir.filePath(QStringLiteral("bad.gaitlab"));
+    {
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(content);
+    }
+    MainWindow window;
+    Simulation *sim = window.simulation();
+    sim->step(321);
+    const std::string before = row(*sim);
+    const double dphi = sim->dphi();
+    const Settings settings = sim->settings();
+    QSignalSpy changed(sim, &Simulation::configurationChanged);
+    QString error;
+    QVERIFY(!window.openSession(path, &error));
+    QVERIFY(error.contains(QStringLiteral("bad.gaitlab")));
+    QVERIFY(error.contains(QStringLiteral("kept")));
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(row(*sim), before);
+    QCOMPARE(sim->dphi(), dphi);
+    QCOMPARE(sim->settings().dt, settings.dt);
+    QVERIFY(!window.banner()->isHidden());
+    QVERIFY(window.banner()->text().contains(QStringLiteral("bad.gaitlab")));
+    // A file that does not exist is refused the same way.
+    QVERIFY(!window.openSession(m_dir.filePath(QStringLiteral("missing.gaitlab")), &error));
+    QCOMPARE(row(*sim), before);
+}
+
+void TestMainWindow::presetsLoad_data()
+{
+    QTest::addColumn<QString>("path");
+    const QDir presets(QStringLiteral(":/presets"));
+    const QStringList names = presets.entryList({QStringLiteral("*.gaitlab")}, QDir::Files);
+    QVERIFY(names.size() >= 6);
+    for (const QString &name : names)
+        QTest::newRow(qPrintable(name)) << presets.filePath(name);
+}
+
+void TestMainWindow::presetsLoad()
+{
+    QFETCH(QString, path);
+    MainWindow window;
+    QString error;
+    QVERIFY2(window.openSession(path, &error), qPrintable(error));
+    const QString name = QFileInfo(path).completeBaseName();
+    QCOMPARE(QString::fromLatin1(methodName(window.simulation()->method())), name.section(QLatin1Char('-'), 0, 0));
+    const double dphi = name.endsWith(QLatin1String("wave"))         ? kPi / 3.0
+                        : name.endsWith(QLatin1String("transition")) ? 2.0 * kPi / 3.0
+                                                                     : kPi;
+    QVERIFY(std::abs(window.simulation()->dphi() - dphi) < 1e-12);
+}
+
+void TestMainWindow::divergencePausesWithABanner()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Simulation *sim = window.simulation();
+    Settings settings = sim->settings();
+    settings.dt = 0.5;
+    settings.mu = 50.0;
+    QVERIFY(sim->setSettings(settings).isEmpty());
+    QSignalSpy diverged(sim, &Simulation::diverged);
+    sim->setSpeed(Simulation::kMaxSpeed);
+    sim->play();
+    QTRY_COMPARE_WITH_TIMEOUT(diverged.count(), 1, 60000);
+    QVERIFY(!sim->isRunning());
+    QVERIFY(!window.parameterPanel()->playButton()->isChecked());
+    const auto divergence = *sim->divergence();
+    const QString banner = window.banner()->text();
+    QVERIFY(window.banner()->isVisible());
+    QVERIFY2(banner.contains(QString::fromStdString(divergence.quantity)), qPrintable(banner));
+    QVERIFY2(banner.contains(QString::number(divergence.iteration)), qPrintable(banner));
+    QVERIFY2(banner.contains(QStringLiteral("dt")), qPrintable(banner));
+    QVERIFY(window.statusBar()->currentMessage().contains(QString::number(divergence.iteration)));
+    // The views hold the last finite state.
+    for (const QPointF &p : window.pulseChart()->pulseSeries(0)->points())
+        QVERIFY(std::isfinite(p.y()));
+    QCOMPARE(window.pulseChart()->pulseSeries(0)->points().last().x(), sim->state().time);
+    // Reset from the banner works; with a sane dt the run goes on.
+    QTest::mouseClick(window.banner()->actionButton(), Qt::LeftButton);
+    QVERIFY(!sim->divergence());
+    QCOMPARE(sim->iteration(), 0);
+    QVERIFY(window.banner()->isHidden());
+    settings.dt = 0.01;
+    QVERIFY(sim->setSettings(settings).isEmpty());
+    sim->setSpeed(100.0);
+    sim->play();
+    QTRY_VERIFY_WITH_TIMEOUT(sim->iteration() >= 200, 60000);
+    sim->pause();
+    QVERIFY(!sim->divergence());
+}
+
+void TestMainWindow::exportsTracesAndTheWindow()
+{
+    MainWindow window;
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.simulation()->step(700);
+    window.refreshViews();
+    const QString csv = m_dir.filePath(QStringLiteral("trace.csv"));
+    QString error;
+    QVERIFY2(window.exportTraces(csv, &error), qPrintable(error));
+    QFile file(csv);
+    QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QList<QByteArray> lines = file.readAll().split('\n');
+    QCOMPARE(lines.first(), QByteArray::fromStdString(stateCsvHeader()));
+    QCOMPARE(lines.size(), 701 + 2); // header, 701 states, trailing newline
+    QCOMPARE(lines[701], QByteArray::fromStdString(stateCsvRow(window.simulation()->state())));
+    const QString png = m_dir.filePath(QStringLiteral("window.png"));
+    QVERIFY2(ViewExporter::savePng(&window, png, 1.0, &error), qPrintable(error));
+    QImageReader reader(png);
+    QCOMPARE(reader.format(), QByteArray("png"));
+    QCOMPARE(reader.size(), window.size());
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <QChart>
+#include <QChartView>
+#include <QFont>
+#include <QPen>
+#include <QValueAxis>
+
+// The shared look of the Qt Charts views: no animations, no OpenGL, antialiased, compact.
+class ChartStyle
+{
+public:
+    static QChart *makeChart(const QString &title)
+    {
+        auto *chart = new QChart;
+        chart->setAnimationOptions(QChart::NoAnimation);
+        chart->setTheme(QChart::ChartThemeLight);
+        chart->setBackgroundRoundness(0);
+        chart->setMargins(QMargins(4, 4, 4, 4));
+        QFont titleFont = chart->titleFont();
+        titleFont.setBold(true);
+        titleFont.setPointSizeF(titleFont.pointSizeF() * 0.95);
+        chart->setTitleFont(titleFont);
+        chart->setTitle(title);
+        chart->legend()->setAlignment(Qt::AlignBottom);
+        QFont legendFont = chart->legend()->font();
+        legendFont.setPointSizeF(legendFont.pointSizeF() * 0.85);
+        chart->legend()->setFont(legendFont);
+        return chart;
+    }
+
+    static QValueAxis *makeAxis(const QString &title)
+    {
+        auto *axis = new QValueAxis;
+        axis->setTitleText(title);
+        QFont labels = axis->labelsFont();
+        labels.setPointSizeF(labels.pointSizeF() * 0.85);
+        axis->setLabelsFont(labels);
+        QFont titleFont = axis->titleFont();
+        titleFont.setPointSizeF(titleFont.pointSizeF() * 0.85);
+        titleFont.setBold(false);
+        axis->setTitleFont(titleFont);
+        axis->setGridLineColor(QColor(0xe6, 0xe6, 0xe6));
+        return axis;
+    }
+
+    static void prepareView(QChartView *view)
+    {
+        view->setRenderHint(QPainter::Antialiasing);
+        view->setFrameShape(QFrame::NoFrame);
+    }
+
+    static QPen pen(const QColor &color, double width, Qt::PenStyle style = Qt::SolidLine)
+    {
+        QPen p(color, width, style);
+        p.setCosmetic(true);
+        return p;
+    }
+};

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <QPointF>
+#include <QPointer>
+#include <QWidget>
+
+#include "hexapoddraw.h"
+
+class Simulation;
+
+// The Box2D hexapod seen from above, drawn with QPainter through the core's HexapodDraw
+// interface: trunk, legs, stance feet filled and swing feet hollow, the support polygon
+// (green when statically stable, red when not), the centre of mass and its trail. The camera
+// rides on the trunk: forwards is up and the ground grid turns when the robot does.
+class HexapodView : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit HexapodView(QWidget *parent = nullptr);
+
+    void setSimulation(Simulation *simulation);
+
+    // Pixels per metre and the world point at the centre of the view (the trunk).
+    double scale() const;
+    gaitlab::Point2 cameraCentre() const;
+    double cameraHeading() const; // the trunk's heading: the view turns with the robot
+    // Where a world point (metres) is drawn in this widget.
+    QPointF toView(gaitlab::Point2 world) const;
+    double footRadius() const; // pixels
+
+    QSize sizeHint() const override { return {360, 360}; }
+    QSize minimumSizeHint() const override { return {200, 200}; }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+
+private:
+    class Painter;
+
+    QPointer<Simulation> m_simulation;
+};

@@ -1,0 +1,156 @@
+#include "pulsechart.h"
+
+#include <algorithm>
+
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+
+#include "chartstyle.h"
+#include "legpalette.h"
+#include "simulation.h"
+
+using namespace gaitlab;
+
+namespace {
+
+// Keeps the shape of a signal with fewer points: per bucket of samples its first, minimum,
+// maximum and last points in time order; the newest sample is always the last point.
+template <typename Value>
+QList<QPointF> decimate(const RingBuffer<LearnerState> &trace, std::size_t first, int maxPoints,
+                        Value value)
+{
+    const std::size_t n = trace.size() - first;
+    QList<QPointF> points;
+    if (n == 0)
+        return points;
+    if (n <= std::size_t(maxPoints)) {
+        points.reserve(int(n));
+        for (std::size_t i = first; i < trace.size(); ++i)
+            points.append(QPointF(trace.at(i).time, value(trace.at(i))));
+        return points;
+    }
+    const std::size_t bucket = (n * 2 + maxPoints - 1) / maxPoints;
+    points.reserve(int(2 * n / bucket) + 4);
+    for (std::size_t start = first; start < trace.size(); start += bucket) {
+        const std::size_t end = std::min(start + bucket, trace.size());
+        std::size_t lo = start, hi = start;
+        for (std::size_t i = start; i < end; ++i) {
+            if (value(trace.at(i)) < value(trace.at(lo)))
+                lo = i;
+            if (value(trace.at(i)) > value(trace.at(hi)))
+                hi = i;
+        }
+        const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
+        points.append(QPointF(trace.at(a).time, value(trace.at(a))));
+        if (b != a)
+            points.append(QPointF(trace.at(b).time, value(trace.at(b))));
+    }
+    const LearnerState &last = trace.back();
+    if (points.last().x() != last.time)
+        points.append(QPointF(last.time, value(last)));
+    return points;
+}
+
+} // namespace
+
+PulseChart::PulseChart(QWidget *parent) : QChartView(parent)
+{
+    QChart *chart = ChartStyle::makeChart(tr("Output pulses p_i(t)"));
+    setChart(chart);
+    ChartStyle::prepareView(this);
+
+    m_signal = new QLineSeries;
+    m_signal->setName(tr("ŝ(t)"));
+    m_signal->setPen(ChartStyle::pen(QColor(0xb0, 0xb0, 0xb0), 3.0));
+    chart->addSeries(m_signal);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        auto *pulse = new QLineSeries;
+        pulse->setName(QStringLiteral("p%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(leg)));
+        pulse->setPen(ChartStyle::pen(LegPalette::color(leg), 1.8));
+        chart->addSeries(pulse);
+        m_pulses[leg] = pulse;
+    }
+    m_phase = new QLineSeries;
+    m_phase->setName(tr("p(t)"));
+    m_phase->setPen(ChartStyle::pen(QColor(0x20, 0x20, 0x20), 1.2, Qt::DashLine));
+    chart->addSeries(m_phase);
+
+    m_axisX = ChartStyle::makeAxis(tr("t (iteration/100)"));
+    m_axisY = ChartStyle::makeAxis(QString());
+    m_axisY->setRange(0.0, 1.08);
+    m_axisY->setTickType(QValueAxis::TicksDynamic);
+    m_axisY->setTickAnchor(0.0);
+    m_axisY->setTickInterval(0.5);
+    m_axisY->setLabelFormat(QStringLiteral("%.1f"));
+    chart->addAxis(m_axisX, Qt::AlignBottom);
+    chart->addAxis(m_axisY, Qt::AlignLeft);
+    for (QAbstractSeries *series : chart->series()) {
+        series->attachAxis(m_axisX);
+        series->attachAxis(m_axisY);
+    }
+}
+
+void PulseChart::setSimulation(Simulation *simulation)
+{
+    if (m_simulation)
+        disconnect(m_simulation, nullptr, this, nullptr);
+    m_simulation = simulation;
+    if (simulation) {
+        connect(simulation, &Simulation::stateAdvanced, this, [this] {
+            if (isVisible())
+                refresh();
+        });
+        connect(simulation, &Simulation::configurationChanged, this, &PulseChart::refresh);
+    }
+    refresh();
+}
+
+void PulseChart::setWindow(double timeUnits)
+{
+    m_window = std::max(0.5, timeUnits);
+    refresh();
+}
+
+void PulseChart::refresh()
+{
+    if (!m_simulation)
+        return;
+    const Simulation &sim = *m_simulation;
+    const auto &trace = sim.trace();
+    const double now = sim.state().time;
+    const double from = now - m_window;
+    // The first sample inside the window (the trace is ordered by time).
+    std::size_t lo = 0, hi = trace.size();
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (trace.at(mid).time < from)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const int maxPoints = std::max(200, 2 * int(chart()->plotArea().width()));
+    for (int leg = 0; leg < kLegCount; ++leg)
+        m_pulses[leg]->replace(
+            decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));
+    const bool plm = sim.method() == Method::Plm;
+    m_signal->setVisible(plm);
+    m_phase->setVisible(plm);
+    for (QAbstractSeries *series : {static_cast<QAbstractSeries *>(m_signal),
+                                    static_cast<QAbstractSeries *>(m_phase)})
+        for (QLegendMarker *marker : chart()->legend()->markers(series))
+            marker->setVisible(plm);
+    if (plm) {
+        m_signal->replace(decimate(trace, lo, maxPoints, [](const LearnerState &s) { return s.sHat; }));
+        m_phase->replace(decimate(trace, lo, maxPoints, [](const LearnerState &s) { return s.p; }));
+    }
+    m_axisX->setRange(std::max(0.0, from), std::max(m_window, now));
+    chart()->setTitle(plm ? tr("Output pulses p_i(t), training signal ŝ(t), phase p(t)")
+                          : tr("Output pulses p_i(t)"));
+}
+
+void PulseChart::showEvent(QShowEvent *event)
+{
+    QChartView::showEvent(event);
+    refresh();
+}

@@ -1,0 +1,75 @@
+#include "pulsepeakchart.h"
+
+#include <algorithm>
+
+#include <QLineSeries>
+#include <QValueAxis>
+
+#include "chartstyle.h"
+#include "legpalette.h"
+#include "simulation.h"
+
+using namespace gaitlab;
+
+PulsePeakChart::PulsePeakChart(QWidget *parent) : QChartView(parent)
+{
+    QChart *chart = ChartStyle::makeChart(tr("Pulse peak per cycle"));
+    setChart(chart);
+    ChartStyle::prepareView(this);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        auto *series = new QLineSeries;
+        series->setName(LegPalette::shortLabel(leg));
+        series->setPen(ChartStyle::pen(LegPalette::color(leg), 1.8));
+        chart->addSeries(series);
+        m_peaks[leg] = series;
+    }
+    m_axisX = ChartStyle::makeAxis(tr("t"));
+    m_axisY = ChartStyle::makeAxis(tr("peak"));
+    m_axisY->setRange(0.0, 1.08);
+    m_axisY->setTickType(QValueAxis::TicksDynamic);
+    m_axisY->setTickAnchor(0.0);
+    m_axisY->setTickInterval(0.5);
+    m_axisY->setLabelFormat(QStringLiteral("%.1f"));
+    chart->addAxis(m_axisX, Qt::AlignBottom);
+    chart->addAxis(m_axisY, Qt::AlignLeft);
+    for (QAbstractSeries *series : chart->series()) {
+        series->attachAxis(m_axisX);
+        series->attachAxis(m_axisY);
+    }
+}
+
+void PulsePeakChart::setSimulation(Simulation *simulation)
+{
+    if (m_simulation)
+        disconnect(m_simulation, nullptr, this, nullptr);
+    m_simulation = simulation;
+    if (simulation) {
+        connect(simulation, &Simulation::stateAdvanced, this, [this] {
+            if (isVisible())
+                refresh();
+        });
+        connect(simulation, &Simulation::configurationChanged, this, &PulsePeakChart::refresh);
+    }
+    refresh();
+}
+
+void PulsePeakChart::refresh()
+{
+    if (!m_simulation)
+        return;
+    const auto &history = m_simulation->peakHistory();
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        QList<QPointF> points;
+        points.reserve(int(history.size()));
+        for (std::size_t i = 0; i < history.size(); ++i)
+            points.append(QPointF(history.at(i).time, history.at(i).peaks[leg]));
+        m_peaks[leg]->replace(points);
+    }
+    m_axisX->setRange(0.0, std::max(1.0, m_simulation->state().time));
+}
+
+void PulsePeakChart::showEvent(QShowEvent *event)
+{
+    QChartView::showEvent(event);
+    refresh();
+}

@@ -1,0 +1,322 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace gaitlab;
+
+namespace {
+
+constexpr std::uint64_t kDefaultSeed = 1;
+
+// The settings most likely to blame when a quantity stops being finite.
+QString divergenceAdvice(const std::string &quantity, const Settings &s)
+{
+    const QString dt = QStringLiteral("dt (now %1)").arg(s.dt);
+    if (quantity == "m_i")
+        return QStringLiteral("lower %1 or mu (now %2)").arg(dt).arg(s.mu);
+    if (quantity == "w_i" || quantity == "eps_i")
+        return QStringLiteral("lower %1, eta0 (now %2) or rho (now %3)").arg(dt).arg(s.eta0).arg(s.rho);
+    if (quantity == "w_sig" || quantity == "eps_sig")
+        return QStringLiteral("lower %1 or eta0 (now %2)").arg(dt).arg(s.eta0);
+    if (quantity == "p" || quantity == "a" || quantity == "s" || quantity == "phase learner")
+        return QStringLiteral("lower %1 or kappa (now %2)").arg(dt).arg(s.kappa);
+    return QStringLiteral("lower %1, or raise tau (now %2) and gamma (now %3)")
+        .arg(dt).arg(s.tau).arg(s.gamma);
+}
+
+} // namespace
+
+Simulation::Simulation(QObject *parent)
+    : QObject(parent),
+      m_learner(std::make_unique<Learner>(Method::Plm, Settings{}, 2.0 * kPi / 3.0, kDefaultSeed))
+{
+    m_timer.setInterval(kFrameIntervalMs);
+    m_timer.setTimerType(Qt::PreciseTimer);
+    connect(&m_timer, &QTimer::timeout, this, &Simulation::frame);
+    m_wasStance.fill(true);
+    record();
+}
+
+Simulation::~Simulation() = default;
+
+QString Simulation::setDphi(double dphi)
+{
+    if (const auto error = m_learner->setDphi(dphi))
+        return QString::fromStdString(*error);
+    m_gaitIteration = -1;
+    emit dphiChanged(dphi);
+    emit configurationChanged();
+    return {};
+}
+
+QString Simulation::setSettings(const Settings &settings)
+{
+    if (const auto error = m_learner->setSettings(settings))
+        return QString::fromStdString(*error);
+    m_gaitIteration = -1;
+    emit settingsChanged();
+    emit configurationChanged();
+    return {};
+}
+
+QString Simulation::setParameter(const ParameterInfo &info, double value)
+{
+    Settings settings = m_learner->settings();
+    settings.*info.field = value;
+    return setSettings(settings);
+}
+
+void Simulation::setMethod(Method method)
+{
+    if (method == m_learner->method())
+        return;
+    m_learner = std::make_unique<Learner>(method, m_learner->settings(), m_learner->dphi(),
+                                          m_learner->seed());
+    stateReplaced();
+    emit methodChanged(method);
+    emit configurationChanged();
+}
+
+QString Simulation::configure(Method method, double dphi, std::uint64_t seed,
+                              const Settings &settings, const std::optional<LearnerState> &state)
+{
+    if (const auto error = validate(settings))
+        return QString::fromStdString(*error);
+    if (const auto error = validateDphi(dphi))
+        return QString::fromStdString(*error);
+    auto learner = std::make_unique<Learner>(method, settings, dphi, seed);
+    if (state) {
+        if (const auto error = learner->restore(*state))
+            return QString::fromStdString(*error);
+    }
+    const bool methodChange = method != m_learner->method();
+    m_learner = std::move(learner);
+    stateReplaced();
+    if (methodChange)
+        emit methodChanged(method);
+    emit dphiChanged(dphi);
+    emit settingsChanged();
+    emit configurationChanged();
+    return {};
+}
+
+void Simulation::reset() { reset(m_learner->seed()); }
+
+void Simulation::reset(std::uint64_t seed)
+{
+    m_learner->reset(seed);
+    m_kicks = 0;
+    stateReplaced();
+    emit configurationChanged();
+}
+
+void Simulation::stateReplaced()
+{
+    m_divergenceMessage.clear();
+    m_gaitIteration = -1;
+    clearHistories();
+    record();
+    emit wasReset();
+    emit stateAdvanced();
+}
+
+void Simulation::setRunning(bool running)
+{
+    if (running && m_learner->divergence())
+        running = false;
+    if (running == m_running)
+        return;
+    m_running = running;
+    m_due = 0.0;
+    if (running) {
+        m_clock.start();
+        m_timer.start();
+    } else {
+        m_timer.stop();
+        m_achievedSpeed = 0.0;
+    }
+    emit runningChanged(running);
+}
+
+void Simulation::setSpeed(double factor)
+{
+    factor = std::clamp(factor, kMinSpeed, kMaxSpeed);
+    if (factor == m_speed)
+        return;
+    m_speed = factor;
+    emit speedChanged(factor);
+}
+
+std::int64_t Simulation::step(std::int64_t n)
+{
+    std::int64_t done = 0;
+    for (; done < n; ++done)
+        if (!advanceOne())
+            break;
+    checkDivergence();
+    if (done > 0)
+        emit stateAdvanced();
+    return done;
+}
+
+void Simulation::frame()
+{
+    // Iterations due since the last frame at the chosen speed; a long stall (a modal dialog,
+    // a suspended laptop) does not build up a backlog.
+    const double elapsed = std::min(m_clock.restart() / 1000.0, 0.25);
+    m_due += elapsed * m_speed * kIterationsPerSecond;
+    const auto wanted = static_cast<std::int64_t>(m_due);
+    m_due -= static_cast<double>(wanted);
+
+    QElapsedTimer budget;
+    budget.start();
+    std::int64_t done = 0;
+    constexpr std::int64_t chunk = 32;
+    while (done < wanted && !m_learner->divergence()) {
+        const std::int64_t n = std::min(chunk, wanted - done);
+        std::int64_t k = 0;
+        for (; k < n; ++k)
+            if (!advanceOne())
+                break;
+        done += k;
+        if (k < n || budget.elapsed() >= kFrameBudgetMs)
+            break;
+    }
+    if (done < wanted)
+        m_due = 0.0; // behind: drop the rest instead of spiralling
+    const double achieved = elapsed > 0.0 ? done / (elapsed * kIterationsPerSecond) : 0.0;
+    m_achievedSpeed = 0.8 * m_achievedSpeed + 0.2 * achieved;
+    checkDivergence();
+    if (done > 0)
+        emit stateAdvanced();
+}
+
+bool Simulation::advanceOne()
+{
+    if (walksNow()) {
+        if (!m_walk.step(*m_learner))
+            return false;
+        recordWalk();
+    } else if (m_learner->step(1) == 0) {
+        return false;
+    }
+    record();
+    return true;
+}
+
+void Simulation::recordWalk()
+{
+    const HexapodWorld &world = m_walk.world();
+    const double now = world.time();
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        const bool stance = world.inStance(leg);
+        if (stance == m_wasStance[leg])
+            continue;
+        m_wasStance[leg] = stance;
+        if (!stance)
+            m_swings[leg].push(SwingInterval{now, -1.0});
+        else if (!m_swings[leg].isEmpty() && m_swings[leg].back().end < 0.0)
+            m_swings[leg].back().end = now;
+    }
+    if (world.iteration() % kCentreTrailEvery == 0)
+        m_centreTrail.push(world.trunkPosition());
+}
+
+void Simulation::setWalking(bool walking)
+{
+    if (walking == m_walking)
+        return;
+    m_walking = walking;
+    emit walkingChanged(walking);
+}
+
+void Simulation::resetWalk()
+{
+    m_walk.reset();
+    for (auto &swings : m_swings)
+        swings.clear();
+    m_wasStance.fill(true);
+    m_centreTrail.clear();
+    emit stateAdvanced();
+}
+
+void Simulation::record()
+{
+    const LearnerState &s = m_learner->state();
+    m_trace.push(s);
+    if (s.iteration % kTrailEvery == 0) {
+        WeightSample sample;
+        sample.w = s.w;
+        sample.wSig = s.wSig;
+        m_trails.push(sample);
+    }
+    m_slow.offer(SlowSample{s.time, s.a, m_learner->cpgPeriod()});
+    for (int leg = 0; leg < kLegCount; ++leg)
+        m_cyclePeaks[leg] = std::max(m_cyclePeaks[leg], s.pulses[leg]);
+    const double signal = s.y[0] - s.y[1];
+    if (m_previousCrossingSignal < 0.0 && signal >= 0.0) {
+        m_peaks.offer(PeakSample{s.time, m_cyclePeaks});
+        m_cyclePeaks.fill(0.0);
+    }
+    m_previousCrossingSignal = signal;
+}
+
+void Simulation::clearHistories()
+{
+    m_walk.reset();
+    for (auto &swings : m_swings)
+        swings.clear();
+    m_wasStance.fill(true);
+    m_centreTrail.clear();
+    m_trace.clear();
+    m_trails.clear();
+    m_slow.clear();
+    m_peaks.clear();
+    m_cyclePeaks.fill(0.0);
+    m_previousCrossingSignal = 0.0;
+}
+
+void Simulation::checkDivergence()
+{
+    const auto &divergence = m_learner->divergence();
+    if (!divergence || !m_divergenceMessage.isEmpty())
+        return;
+    m_divergenceMessage =
+        QStringLiteral("%1 became non-finite at iteration %2; the run is paused at the last "
+                       "finite state. To continue, %3, then reset.")
+            .arg(QString::fromStdString(divergence->quantity))
+            .arg(divergence->iteration)
+            .arg(divergenceAdvice(divergence->quantity, m_learner->settings()));
+    setRunning(false);
+    emit diverged(m_divergenceMessage);
+}
+
+void Simulation::perturbCpg()
+{
+    std::mt19937_64 random(m_learner->seed() * 0x9e3779b97f4a7c15ULL + ++m_kicks);
+    std::normal_distribution<double> normal;
+    Vec4 kick{};
+    double norm = 0.0;
+    for (double &k : kick) {
+        k = normal(random);
+        norm += k * k;
+    }
+    norm = std::sqrt(norm);
+    for (double &k : kick)
+        k *= 0.3 / (norm > 0.0 ? norm : 1.0);
+    m_learner->perturbCpg(kick);
+    m_gaitIteration = -1;
+    record();
+    emit stateAdvanced();
+}
+
+const GaitMeasurement &Simulation::gait() const
+{
+    if (m_gaitIteration != m_learner->iteration()) {
+        m_gait = m_learner->measureGait();
+        m_gaitIteration = m_learner->iteration();
+    }
+    return m_gait;
+}

@@ -1,0 +1,184 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include "decimatedhistory.h"
+#include "gaitreadout.h"
+#include "hexapodwalk.h"
+#include "learner.h"
+#include "learnerstate.h"
+#include "ringbuffer.h"
+#include "settings.h"
+
+// A sample of the slow quantities, kept for the whole run (decimated).
+struct SlowSample
+{
+    double time = 0.0;
+    double a = 0.0;
+    double cpgPeriod = 0.0;
+};
+
+// The highest output pulse of each leg during one CPG cycle (thesis Figs. 26, 27).
+struct PeakSample
+{
+    double time = 0.0;
+    std::array<double, gaitlab::kLegCount> peaks{};
+};
+
+// The weights' recent positions, sampled every few iterations, for the short trails.
+struct WeightSample
+{
+    std::array<gaitlab::Vec4, gaitlab::kLegCount> w{};
+    gaitlab::Vec4 wSig{};
+};
+
+// One swing of one leg in robot seconds; end is negative while the foot is still in the air.
+struct SwingInterval
+{
+    double start = 0.0;
+    double end = -1.0;
+};
+
+// The model every view reads: one Learner at a fixed simulation step, a speed factor, and a
+// time budget per frame so the window never freezes (MuJoCo's simulate). Histories are ring
+// buffers of fixed capacity; stateAdvanced() is emitted at display rate, at most once a frame.
+class Simulation : public QObject
+{
+    Q_OBJECT
+
+public:
+    static constexpr int kIterationsPerSecond = 100;   // 1x real time (SPEC §8)
+    static constexpr double kMinSpeed = 0.1;
+    static constexpr double kMaxSpeed = 10000.0;
+    static constexpr int kFrameIntervalMs = 16;        // display rate, ~60 Hz
+    static constexpr int kFrameBudgetMs = 12;          // learning time per frame
+    static constexpr std::size_t kTraceCapacity = 8192;
+    static constexpr std::size_t kTrailCapacity = 120;
+    static constexpr int kTrailEvery = 10;
+    static constexpr std::size_t kSwingCapacity = 48;
+    static constexpr std::size_t kCentreTrailCapacity = 600;
+    static constexpr int kCentreTrailEvery = 5;
+    // Box2D costs ~10 us per iteration: above this speed a running simulation learns only and
+    // the robot stands (it would cross the screen in a blink anyway).
+    static constexpr double kMaxWalkingSpeed = 100.0;
+
+    explicit Simulation(QObject *parent = nullptr);
+    ~Simulation() override;
+
+    const gaitlab::Learner &learner() const { return *m_learner; }
+    const gaitlab::LearnerState &state() const { return m_learner->state(); }
+    gaitlab::Method method() const { return m_learner->method(); }
+    double dphi() const { return m_learner->dphi(); }
+    std::uint64_t seed() const { return m_learner->seed(); }
+    const gaitlab::Settings &settings() const { return m_learner->settings(); }
+    std::int64_t iteration() const { return m_learner->iteration(); }
+
+    // Re-targets the running learner; on refusal returns the reason and changes nothing.
+    QString setDphi(double dphi);
+    QString setSettings(const gaitlab::Settings &settings);
+    QString setParameter(const gaitlab::ParameterInfo &info, double value);
+    // A new method means a new learner: starts over from the seed.
+    void setMethod(gaitlab::Method method);
+    // Replaces everything at once (a session); refused input keeps the current state.
+    QString configure(gaitlab::Method method, double dphi, std::uint64_t seed,
+                      const gaitlab::Settings &settings,
+                      const std::optional<gaitlab::LearnerState> &state);
+
+    void reset();
+    void reset(std::uint64_t seed);
+
+    bool isRunning() const { return m_running; }
+    void setRunning(bool running);
+    void play() { setRunning(true); }
+    void pause() { setRunning(false); }
+    double speed() const { return m_speed; }
+    void setSpeed(double factor);
+    // The speed the last frames reached, in units of real time (lower than speed() when the
+    // frame budget is the limit).
+    double achievedSpeed() const { return m_achievedSpeed; }
+
+    // Steps n iterations now (single step, the screenshot mode, tests); returns those done.
+    std::int64_t step(std::int64_t n = 1);
+    // Kicks the CPG state off its limit cycle.
+    void perturbCpg();
+
+    // Histories, oldest first.
+    const RingBuffer<gaitlab::LearnerState> &trace() const { return m_trace; }
+    const RingBuffer<WeightSample> &trails() const { return m_trails; }
+    const DecimatedHistory<SlowSample> &slowHistory() const { return m_slow; }
+    const RingBuffer<SwingInterval> &swings(int leg) const { return m_swings[leg]; }
+    const RingBuffer<gaitlab::Point2> &centreTrail() const { return m_centreTrail; }
+    // One sample per CPG cycle (an upward crossing of u1 - u2), for the whole run.
+    const DecimatedHistory<PeakSample> &peakHistory() const { return m_peaks; }
+
+    // The hexapod walking with the learned pulses, stepped with every iteration.
+    const gaitlab::HexapodWalk &walk() const { return m_walk; }
+    const gaitlab::HexapodWorld &world() const { return m_walk.world(); }
+    bool isWalking() const { return m_walking; }
+    // Walking enabled and not suspended by the speed factor.
+    bool walksNow() const { return m_walking && (!m_running || m_speed <= kMaxWalkingSpeed); }
+    void setWalking(bool walking);
+    // Puts the robot back at the origin; the learner carries on.
+    void resetWalk();
+
+    // The gait the weights produce now (SPEC §7), measured at most a few times a second.
+    const gaitlab::GaitMeasurement &gait() const;
+
+    const std::optional<gaitlab::Divergence> &divergence() const { return m_learner->divergence(); }
+    QString divergenceMessage() const { return m_divergenceMessage; }
+
+signals:
+    void stateAdvanced();
+    void configurationChanged();
+    void dphiChanged(double dphi);
+    void settingsChanged();
+    void methodChanged(gaitlab::Method method);
+    void runningChanged(bool running);
+    void speedChanged(double factor);
+    void wasReset();
+    void walkingChanged(bool walking);
+    void diverged(const QString &message);
+
+private:
+    void frame();
+    void record();
+    void clearHistories();
+    void checkDivergence();
+    void stateReplaced();
+    bool advanceOne();
+    void recordWalk();
+
+    std::unique_ptr<gaitlab::Learner> m_learner;
+    RingBuffer<gaitlab::LearnerState> m_trace{kTraceCapacity};
+    RingBuffer<WeightSample> m_trails{kTrailCapacity};
+    DecimatedHistory<SlowSample> m_slow{2048};
+    DecimatedHistory<PeakSample> m_peaks{2048};
+    std::array<double, gaitlab::kLegCount> m_cyclePeaks{};
+    double m_previousCrossingSignal = 0.0;
+    gaitlab::HexapodWalk m_walk;
+    std::array<RingBuffer<SwingInterval>, gaitlab::kLegCount> m_swings{
+        RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
+        RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
+        RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity)};
+    std::array<bool, gaitlab::kLegCount> m_wasStance{};
+    RingBuffer<gaitlab::Point2> m_centreTrail{kCentreTrailCapacity};
+    bool m_walking = true;
+    mutable gaitlab::GaitMeasurement m_gait;
+    mutable std::int64_t m_gaitIteration = -1;
+    QString m_divergenceMessage;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    double m_speed = 1.0;
+    double m_due = 0.0;
+    double m_achievedSpeed = 0.0;
+    bool m_running = false;
+    std::uint64_t m_kicks = 0;
+};

@@ -1,0 +1,305 @@
+#include "sweeppanel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QMetaObject>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include "chartstyle.h"
+#include "legs.h"
+#include "viewexporter.h"
+
+using namespace gaitlab;
+
+SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
+{
+    m_method = new QComboBox;
+    m_method->addItem(QStringLiteral("PLM"), static_cast<int>(Method::Plm));
+    m_method->addItem(QStringLiteral("SNM"), static_cast<int>(Method::Snm));
+    const auto makeAngle = [](double value) {
+        auto *box = new QDoubleSpinBox;
+        box->setDecimals(6);
+        box->setRange(0.0001, kPi);
+        box->setSingleStep(0.05);
+        box->setSuffix(QStringLiteral(" rad"));
+        box->setValue(value);
+        return box;
+    };
+    m_dphiFrom = makeAngle(0.1);
+    m_dphiTo = makeAngle(kPi);
+    m_dphiStep = makeAngle(0.1);
+    const auto makeCount = [](int lo, int hi, int value) {
+        auto *box = new QSpinBox;
+        box->setRange(lo, hi);
+        box->setValue(value);
+        return box;
+    };
+    m_seedFrom = makeCount(0, 1'000'000, 1);
+    m_seedTo = makeCount(0, 1'000'000, 32);
+    m_iterations = makeCount(0, 10'000'000, 20000);
+    m_iterations->setSingleStep(1000);
+    m_checkEvery = makeCount(1, 100'000, 100);
+    m_checkEvery->setToolTip(tr("The gait is measured every K iterations: the resolution of the "
+                                "convergence iteration"));
+    m_threads =
+        makeCount(1, 256, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+
+    m_run = new QPushButton(tr("Run sweep"));
+    m_cancel = new QPushButton(tr("Cancel"));
+    m_cancel->setEnabled(false);
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 100);
+    m_progress->setValue(0);
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+
+    QChart *chart = ChartStyle::makeChart(tr("Δφ sweep: success rate and convergence"));
+    m_axisDphi = ChartStyle::makeAxis(tr("Δφ (rad)"));
+    m_axisDphi->setRange(0.0, kPi);
+    m_axisRate = ChartStyle::makeAxis(tr("success rate"));
+    m_axisRate->setRange(0.0, 1.0);
+    m_axisIteration = ChartStyle::makeAxis(tr("median convergence iteration"));
+    m_axisIteration->setRange(0.0, 20000.0);
+    m_axisIteration->setLabelFormat(QStringLiteral("%d"));
+    chart->addAxis(m_axisDphi, Qt::AlignBottom);
+    chart->addAxis(m_axisRate, Qt::AlignLeft);
+    chart->addAxis(m_axisIteration, Qt::AlignRight);
+    m_success = new QLineSeries;
+    m_success->setName(tr("success rate (correct / seeds)"));
+    m_success->setPen(ChartStyle::pen(QColor(0x1f, 0x77, 0xb4), 2.0));
+    m_success->setPointsVisible(true);
+    m_convergence = new QLineSeries;
+    m_convergence->setName(tr("median convergence iteration (converged seeds)"));
+    m_convergence->setPen(ChartStyle::pen(QColor(0xd6, 0x27, 0x28), 2.0, Qt::DashLine));
+    m_convergence->setPointsVisible(true);
+    chart->addSeries(m_success);
+    chart->addSeries(m_convergence);
+    m_success->attachAxis(m_axisDphi);
+    m_success->attachAxis(m_axisRate);
+    m_convergence->attachAxis(m_axisDphi);
+    m_convergence->attachAxis(m_axisIteration);
+    m_chartView = new QChartView(chart);
+    ChartStyle::prepareView(m_chartView);
+    m_chartView->setMinimumSize(360, 240);
+    ViewExporter::attach(m_chartView, QStringLiteral("sweep"));
+
+    auto *form = new QFormLayout;
+    form->addRow(tr("Method"), m_method);
+    auto *dphiRow = new QHBoxLayout;
+    dphiRow->addWidget(m_dphiFrom);
+    dphiRow->addWidget(new QLabel(tr("to")));
+    dphiRow->addWidget(m_dphiTo);
+    dphiRow->addWidget(new QLabel(tr("step")));
+    dphiRow->addWidget(m_dphiStep);
+    form->addRow(tr("Δφ"), dphiRow);
+    auto *seedRow = new QHBoxLayout;
+    seedRow->addWidget(m_seedFrom);
+    seedRow->addWidget(new QLabel(tr("to")));
+    seedRow->addWidget(m_seedTo);
+    form->addRow(tr("Seeds"), seedRow);
+    form->addRow(tr("Iterations"), m_iterations);
+    form->addRow(tr("Check every"), m_checkEvery);
+    form->addRow(tr("Threads"), m_threads);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_run);
+    buttons->addWidget(m_cancel);
+    buttons->addWidget(m_progress, 1);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(m_status);
+    layout->addWidget(m_chartView, 1);
+
+    for (QDoubleSpinBox *box : {m_dphiFrom, m_dphiTo, m_dphiStep})
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this]() { m_specDphis.clear(); });
+    connect(m_run, &QPushButton::clicked, this, &SweepPanel::start);
+    connect(m_cancel, &QPushButton::clicked, this, &SweepPanel::cancel);
+}
+
+SweepPanel::~SweepPanel()
+{
+    stopWorker();
+}
+
+SweepSpec SweepPanel::spec() const
+{
+    SweepSpec spec = m_base;
+    spec.method = static_cast<Method>(m_method->currentData().toInt());
+    // The values setSpec() gave, exactly, until the user edits the range (the boxes round).
+    spec.dphis =
+        !m_specDphis.empty()
+            ? m_specDphis
+            : GaitSweep::dphiValues(m_dphiFrom->value(), m_dphiTo->value(), m_dphiStep->value());
+    // The boxes round to their decimals; keep every value inside (0, pi] (SPEC §1).
+    for (double &dphi : spec.dphis)
+        dphi = std::min(dphi, kPi);
+    spec.seedFrom = static_cast<std::uint64_t>(m_seedFrom->value());
+    spec.seedTo = static_cast<std::uint64_t>(std::max(m_seedFrom->value(), m_seedTo->value()));
+    spec.iterations = m_iterations->value();
+    spec.checkEvery = m_checkEvery->value();
+    spec.threads = m_threads->value();
+    return spec;
+}
+
+void SweepPanel::setSpec(const SweepSpec &spec)
+{
+    m_base = spec;
+    m_method->setCurrentIndex(m_method->findData(static_cast<int>(spec.method)));
+    if (!spec.dphis.empty()) {
+        m_dphiFrom->setValue(spec.dphis.front());
+        m_dphiTo->setValue(spec.dphis.back());
+        if (spec.dphis.size() > 1)
+            m_dphiStep->setValue(spec.dphis[1] - spec.dphis[0]);
+    }
+    m_specDphis = spec.dphis;
+    m_seedFrom->setValue(static_cast<int>(spec.seedFrom));
+    m_seedTo->setValue(static_cast<int>(spec.seedTo));
+    m_iterations->setValue(static_cast<int>(spec.iterations));
+    m_checkEvery->setValue(static_cast<int>(spec.checkEvery));
+    m_threads->setValue(spec.threads);
+}
+
+void SweepPanel::start()
+{
+    if (isRunning())
+        return;
+    const SweepSpec sweepSpec = spec();
+    if (sweepSpec.dphis.empty()) {
+        m_status->setText(tr("No Δφ values: TO must not be below FROM."));
+        return;
+    }
+    m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
+    m_progress->setValue(0);
+    m_run->setEnabled(false);
+    m_cancel->setEnabled(true);
+    m_status->setText(tr("Sweeping %1 Δφ values × %2 seeds…")
+                          .arg(sweepSpec.dphis.size())
+                          .arg(sweepSpec.seedTo - sweepSpec.seedFrom + 1));
+    // The worker only reaches the panel through queued calls on a QPointer, and the panel's
+    // destructor cancels and joins it, so it never touches a destroyed widget.
+    QPointer<SweepPanel> self(this);
+    auto cancelFlag = m_cancelFlag;
+    m_worker = std::make_unique<std::thread>([self, sweepSpec, cancelFlag]() {
+        GaitSweep sweep(sweepSpec);
+        int lastPercent = -1;
+        const auto begin = std::chrono::steady_clock::now();
+        std::vector<SweepRow> rows = sweep.run(
+            [&](std::int64_t done, std::int64_t total) {
+                const int percent = total > 0 ? static_cast<int>(done * 100 / total) : 100;
+                if (percent == lastPercent)
+                    return;
+                lastPercent = percent;
+                QMetaObject::invokeMethod(
+                    self,
+                    [self, percent]() {
+                        if (self)
+                            self->onProgress(percent);
+                    },
+                    Qt::QueuedConnection);
+            },
+            cancelFlag.get());
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        const bool cancelled = sweep.wasCancelled();
+        QMetaObject::invokeMethod(
+            self,
+            [self, rows = std::move(rows), cancelled, seconds]() mutable {
+                if (self)
+                    self->onFinished(std::move(rows), cancelled, seconds);
+            },
+            Qt::QueuedConnection);
+    });
+    emit started();
+}
+
+void SweepPanel::cancel()
+{
+    if (m_cancelFlag)
+        *m_cancelFlag = true;
+}
+
+void SweepPanel::stopWorker()
+{
+    if (!m_worker)
+        return;
+    cancel();
+    m_worker->join();
+    m_worker.reset();
+}
+
+void SweepPanel::onProgress(int percent)
+{
+    if (percent <= m_progress->value())
+        return;
+    m_progress->setValue(percent);
+    emit progressChanged(percent);
+}
+
+void SweepPanel::onFinished(std::vector<SweepRow> rows, bool cancelled, double seconds)
+{
+    if (m_worker) {
+        m_worker->join();
+        m_worker.reset();
+    }
+    m_run->setEnabled(true);
+    m_cancel->setEnabled(false);
+    if (cancelled) {
+        m_status->setText(tr("Cancelled; the previous result is kept."));
+    } else {
+        m_rows = std::move(rows);
+        m_summaries = GaitSweep::summarize(m_rows);
+        m_progress->setValue(100);
+        m_status->setText(tr("%1 instances in %2 s.").arg(m_rows.size()).arg(seconds, 0, 'f', 2));
+        plot();
+    }
+    emit finished(cancelled);
+}
+
+void SweepPanel::plot()
+{
+    QList<QPointF> rate, convergence;
+    double lo = kPi, hi = 0.0;
+    std::int64_t latest = 0;
+    for (const SweepSummary &s : m_summaries) {
+        rate.append(QPointF(s.dphi, s.successRate));
+        // Offsets where no seed converged have no convergence point.
+        if (s.medianConvergedIteration >= 0) {
+            convergence.append(QPointF(s.dphi, static_cast<double>(s.medianConvergedIteration)));
+            latest = std::max(latest, s.medianConvergedIteration);
+        }
+        lo = std::min(lo, s.dphi);
+        hi = std::max(hi, s.dphi);
+    }
+    m_success->replace(rate);
+    m_convergence->replace(convergence);
+    const double margin = hi > lo ? 0.02 * (hi - lo) : 0.05;
+    m_axisDphi->setRange(std::max(0.0, lo - margin), hi + margin);
+    const SweepSpec current = spec();
+    m_axisIteration->setRange(0.0, static_cast<double>(std::max<std::int64_t>(
+                                       latest, std::max<std::int64_t>(current.iterations, 1))));
+}
+
+bool SweepPanel::savePng(const QString &path, double scale, QString *error) const
+{
+    return ViewExporter::savePng(m_chartView, path, scale, error);
+}
+
+bool SweepPanel::saveSvg(const QString &path, QString *error) const
+{
+    return ViewExporter::saveSvg(m_chartView, path, error);
+}

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <QWidget>
+
+#include "gaitsweep.h"
+
+class QChartView;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineSeries;
+class QProgressBar;
+class QPushButton;
+class QScatterSeries;
+class QSpinBox;
+class QValueAxis;
+
+// Δφ sweep: learns every (Δφ, seed) of a range off the GUI thread (GaitSweep on a
+// std::thread, cancellable) and plots the success rate and the median convergence iteration
+// against Δφ. The chart exports as PNG or SVG like the other views.
+class SweepPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit SweepPanel(QWidget *parent = nullptr);
+    ~SweepPanel() override;
+
+    // The spec the controls describe; setSpec() fills the controls from one.
+    gaitlab::SweepSpec spec() const;
+    void setSpec(const gaitlab::SweepSpec &spec);
+
+    bool isRunning() const { return m_worker != nullptr; }
+    const std::vector<gaitlab::SweepRow> &rows() const { return m_rows; }
+    const std::vector<gaitlab::SweepSummary> &summaries() const { return m_summaries; }
+
+    QChartView *chartView() const { return m_chartView; }
+    QLineSeries *successSeries() const { return m_success; }
+    QLineSeries *convergenceSeries() const { return m_convergence; }
+    QProgressBar *progressBar() const { return m_progress; }
+    QPushButton *runButton() const { return m_run; }
+    QPushButton *cancelButton() const { return m_cancel; }
+
+    bool savePng(const QString &path, double scale, QString *error) const;
+    bool saveSvg(const QString &path, QString *error) const;
+
+public slots:
+    // Starts a sweep of spec() unless one is running.
+    void start();
+    // Asks the running sweep to stop; finished(true) follows.
+    void cancel();
+
+signals:
+    void started();
+    void progressChanged(int percent);
+    void finished(bool cancelled);
+
+private:
+    void onProgress(int percent);
+    void onFinished(std::vector<gaitlab::SweepRow> rows, bool cancelled, double seconds);
+    void plot();
+    void stopWorker();
+
+    QComboBox *m_method = nullptr;
+    QDoubleSpinBox *m_dphiFrom = nullptr;
+    QDoubleSpinBox *m_dphiTo = nullptr;
+    QDoubleSpinBox *m_dphiStep = nullptr;
+    QSpinBox *m_seedFrom = nullptr;
+    QSpinBox *m_seedTo = nullptr;
+    QSpinBox *m_iterations = nullptr;
+    QSpinBox *m_checkEvery = nullptr;
+    QSpinBox *m_threads = nullptr;
+    QPushButton *m_run = nullptr;
+    QPushButton *m_cancel = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_status = nullptr;
+    QChartView *m_chartView = nullptr;
+    QValueAxis *m_axisDphi = nullptr;
+    QValueAxis *m_axisRate = nullptr;
+    QValueAxis *m_axisIteration = nullptr;
+    QLineSeries *m_success = nullptr;
+    QLineSeries *m_convergence = nullptr;
+
+    gaitlab::SweepSpec m_base; // settings and anything the controls do not show
+    std::vector<double> m_specDphis;
+    std::unique_ptr<std::thread> m_worker;
+    std::shared_ptr<std::atomic<bool>> m_cancelFlag;
+    std::vector<gaitlab::SweepRow> m_rows;
+    std::vector<gaitlab::SweepSummary> m_summaries;
+};
