@@ -44,6 +44,17 @@ public:
         return axis;
     }
 
+    // Adds the axes to the chart and attaches every series already in it to both.
+    static void attachAxes(QChart *chart, QValueAxis *x, QValueAxis *y)
+    {
+        chart->addAxis(x, Qt::AlignBottom);
+        chart->addAxis(y, Qt::AlignLeft);
+        for (QAbstractSeries *series : chart->series()) {
+            series->attachAxis(x);
+            series->attachAxis(y);
+        }
+    }
+
     static void prepareView(QChartView *view)
     {
         view->setRenderHint(QPainter::Antialiasing);

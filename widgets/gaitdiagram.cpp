@@ -31,15 +31,9 @@ GaitDiagram::GaitDiagram(QWidget *parent) : QWidget(parent)
 
 void GaitDiagram::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation)
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                update();
-        });
-    update();
+    Simulation::bindView(this, previous, simulation, [this] { update(); });
 }
 
 void GaitDiagram::setCycles(double cycles)

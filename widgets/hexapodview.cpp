@@ -124,16 +124,9 @@ HexapodView::HexapodView(QWidget *parent) : QWidget(parent)
 
 void HexapodView::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation) {
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                update();
-        });
-    }
-    update();
+    Simulation::bindView(this, previous, simulation, [this] { update(); });
 }
 
 double HexapodView::scale() const { return std::min(width(), height() - 40) / kViewMetres; }

@@ -74,12 +74,7 @@ LimitCycleView::LimitCycleView(QWidget *parent) : QChartView(parent)
 
     m_axisX = ChartStyle::makeAxis(QStringLiteral("u1"));
     m_axisY = ChartStyle::makeAxis(QStringLiteral("u2"));
-    chart->addAxis(m_axisX, Qt::AlignBottom);
-    chart->addAxis(m_axisY, Qt::AlignLeft);
-    for (QAbstractSeries *series : chart->series()) {
-        series->attachAxis(m_axisX);
-        series->attachAxis(m_axisY);
-    }
+    ChartStyle::attachAxes(chart, m_axisX, m_axisY);
     for (QLineSeries *trail : m_trails)
         for (QLegendMarker *marker : chart->legend()->markers(trail))
             marker->setVisible(false);
@@ -107,17 +102,9 @@ QString LimitCycleView::projectionName(Projection projection)
 
 void LimitCycleView::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation) {
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                refresh();
-        });
-        connect(simulation, &Simulation::configurationChanged, this, &LimitCycleView::refresh);
-    }
-    refresh();
+    Simulation::bindView(this, previous, simulation, [this] { refresh(); });
 }
 
 void LimitCycleView::setProjection(Projection projection)

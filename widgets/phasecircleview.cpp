@@ -55,17 +55,9 @@ PhaseCircleView::PhaseCircleView(QWidget *parent) : QWidget(parent)
 
 void PhaseCircleView::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation) {
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                update();
-        });
-        connect(simulation, &Simulation::configurationChanged, this, [this] { update(); });
-    }
-    update();
+    Simulation::bindView(this, previous, simulation, [this] { update(); });
 }
 
 QRectF PhaseCircleView::circleArea() const

@@ -31,27 +31,14 @@ PhaseSpeedChart::PhaseSpeedChart(QWidget *parent) : QChartView(parent)
 
     m_axisX = ChartStyle::makeAxis(tr("t"));
     m_axisY = ChartStyle::makeAxis(tr("a"));
-    chart->addAxis(m_axisX, Qt::AlignBottom);
-    chart->addAxis(m_axisY, Qt::AlignLeft);
-    for (QAbstractSeries *series : chart->series()) {
-        series->attachAxis(m_axisX);
-        series->attachAxis(m_axisY);
-    }
+    ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
 
 void PhaseSpeedChart::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation) {
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                refresh();
-        });
-        connect(simulation, &Simulation::configurationChanged, this, &PhaseSpeedChart::refresh);
-    }
-    refresh();
+    Simulation::bindView(this, previous, simulation, [this] { refresh(); });
 }
 
 void PhaseSpeedChart::refresh()

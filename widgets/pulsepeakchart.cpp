@@ -30,27 +30,14 @@ PulsePeakChart::PulsePeakChart(QWidget *parent) : QChartView(parent)
     m_axisY->setTickAnchor(0.0);
     m_axisY->setTickInterval(0.5);
     m_axisY->setLabelFormat(QStringLiteral("%.1f"));
-    chart->addAxis(m_axisX, Qt::AlignBottom);
-    chart->addAxis(m_axisY, Qt::AlignLeft);
-    for (QAbstractSeries *series : chart->series()) {
-        series->attachAxis(m_axisX);
-        series->attachAxis(m_axisY);
-    }
+    ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
 
 void PulsePeakChart::setSimulation(Simulation *simulation)
 {
-    if (m_simulation)
-        disconnect(m_simulation, nullptr, this, nullptr);
+    Simulation *previous = m_simulation;
     m_simulation = simulation;
-    if (simulation) {
-        connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible())
-                refresh();
-        });
-        connect(simulation, &Simulation::configurationChanged, this, &PulsePeakChart::refresh);
-    }
-    refresh();
+    Simulation::bindView(this, previous, simulation, [this] { refresh(); });
 }
 
 void PulsePeakChart::refresh()

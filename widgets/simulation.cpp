@@ -28,6 +28,21 @@ QString divergenceAdvice(const std::string &quantity, const Settings &s)
 
 } // namespace
 
+void Simulation::bindView(QWidget *view, Simulation *previous, Simulation *next,
+                          const std::function<void()> &redraw)
+{
+    if (previous)
+        disconnect(previous, nullptr, view, nullptr);
+    if (next) {
+        connect(next, &Simulation::stateAdvanced, view, [view, redraw] {
+            if (view->isVisible())
+                redraw();
+        });
+        connect(next, &Simulation::configurationChanged, view, redraw);
+    }
+    redraw();
+}
+
 Simulation::Simulation(QObject *parent)
     : QObject(parent),
       m_learner(std::make_unique<Learner>(Method::Plm, Settings{}, 2.0 * kPi / 3.0, kDefaultSeed))

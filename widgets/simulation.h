@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <QWidget>
 
 #include "decimatedhistory.h"
 #include "gaitreadout.h"
@@ -56,6 +58,12 @@ class Simulation : public QObject
 
 public:
     static constexpr int kIterationsPerSecond = 100;   // 1x real time (SPEC §8)
+
+    // Moves a view from the simulation it showed to another (either may be null): redraw runs
+    // after each frame the simulation advanced while the view is visible, so hidden views cost
+    // nothing, and at once when the configuration changes.
+    static void bindView(QWidget *view, Simulation *previous, Simulation *next,
+                         const std::function<void()> &redraw);
     static constexpr double kMinSpeed = 0.1;
     static constexpr double kMaxSpeed = 10000.0;
     static constexpr int kFrameIntervalMs = 16;        // display rate, ~60 Hz
