@@ -35,9 +35,50 @@ run)
     exec ./build/app/gaitlab --method plm --dphi transition --run
     ;;
 test)
+    # Stages: the release build and its tests, then the same suite under AddressSanitizer +
+    # UndefinedBehaviorSanitizer (build-asan/), then the libFuzzer targets built with clang
+    # (build-fuzz/) run for a fixed number of executions. A failing stage ends the output with
+    # its ctest summary; on success the release suite's summary closes the output.
+    # GAITLAB_QUICK=1 runs only the first stage.
     install_missing
+    export QT_QPA_PLATFORM=offscreen
+    export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1
+    export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+    timings=()
+    start=$SECONDS
     build build
-    QT_QPA_PLATFORM=offscreen ctest --test-dir build --output-on-failure -j "$(nproc)"
+    timings+=("release build $((SECONDS - start)) s")
+    start=$SECONDS
+    ctest --test-dir build --output-on-failure -j "$(nproc)" 2>&1 | tee build/ctest.log
+    [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
+    timings+=("release ctest $((SECONDS - start)) s")
+    if [ "${GAITLAB_QUICK:-0}" != 1 ]; then
+        stage() { # name log command...: quiet unless it fails
+            local name=$1 log=$2; shift 2
+            local begin=$SECONDS
+            echo "setup: $name"
+            if ! "$@" >"$log" 2>&1; then
+                tail -n 60 "$log"
+                echo "setup: $name failed (log: $log)"
+                exit 1
+            fi
+            timings+=("$name $((SECONDS - begin)) s")
+        }
+        stage "sanitizer build" build/asan-build.log \
+            build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_SANITIZE=ON
+        stage "sanitizer ctest" build/asan-ctest.log \
+            ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
+        stage "fuzz build" build/fuzz-build.log \
+            env CC=clang CXX=clang++ bash -c 'cmake -S . -B build-fuzz -G Ninja \
+                -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_FUZZ=ON -DGAITLAB_SANITIZE=ON \
+                -DGAITLAB_BUILD_GUI=OFF && cmake --build build-fuzz -j "$(nproc)" \
+                --target fuzz_sessionfile fuzz_cliarguments'
+        stage "fuzz runs" build/fuzz-ctest.log \
+            ctest --test-dir build-fuzz -L fuzz --output-on-failure -j "$(nproc)"
+    fi
+    echo "setup: stage timings: $(IFS=,; echo "${timings[*]}" | sed 's/,/, /g')"
+    # The release suite's summary, last, for CI.
+    sed -n '/tests passed/,$p' build/ctest.log
     ;;
 *)
     echo "usage: bash setup.sh run|test" >&2

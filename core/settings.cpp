@@ -1,6 +1,7 @@
 #include "settings.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -108,13 +109,21 @@ std::optional<std::string> validateDphi(double dphi)
     return std::nullopt;
 }
 
+// std::from_chars, not strtod: a number reads the same whatever the locale (a Qt program sets
+// LC_ALL from the environment, and strtod would then want "0,02" under a German locale).
 std::optional<double> parseNumber(const std::string &text)
 {
-    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+    const char *first = text.data();
+    const char *last = text.data() + text.size();
+    if (first != last && *first == '+')
+        ++first; // strtod took a leading plus; keep accepting it
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(first, last, value);
+    if (first == last || end != last)
         return std::nullopt;
-    char *end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size())
+    if (error == std::errc::result_out_of_range) // 1e400: say it is out of range, not "not a number"
+        return text.find('-') == std::string::npos ? HUGE_VAL : -HUGE_VAL;
+    if (error != std::errc())
         return std::nullopt;
     return value;
 }

@@ -10,6 +10,8 @@
 class ChartStyle
 {
 public:
+    // Hand the chart to the QChartView constructor: setChart() on a view built without one
+    // orphans the default chart the view made.
     static QChart *makeChart(const QString &title)
     {
         auto *chart = new QChart;

@@ -29,10 +29,9 @@ double niceCeil(double x, double step) { return std::ceil(x / step) * step; }
 
 } // namespace
 
-LimitCycleView::LimitCycleView(QWidget *parent) : QChartView(parent)
+LimitCycleView::LimitCycleView(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Limit cycle")), parent)
 {
-    QChart *chart = ChartStyle::makeChart(tr("Limit cycle"));
-    setChart(chart);
+    QChart *chart = this->chart();
     ChartStyle::prepareView(this);
 
     m_trajectory = new QLineSeries;

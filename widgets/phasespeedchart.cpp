@@ -13,10 +13,9 @@ using namespace gaitlab;
 
 const QColor PhaseSpeedChart::kSpeedColor(0x17, 0xbe, 0xcf);
 
-PhaseSpeedChart::PhaseSpeedChart(QWidget *parent) : QChartView(parent)
+PhaseSpeedChart::PhaseSpeedChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Phase speed a(t) and −1/T")), parent)
 {
-    QChart *chart = ChartStyle::makeChart(tr("Phase speed a(t) and −1/T"));
-    setChart(chart);
+    QChart *chart = this->chart();
     ChartStyle::prepareView(this);
 
     m_target = new QLineSeries;

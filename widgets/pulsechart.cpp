@@ -54,10 +54,9 @@ QList<QPointF> decimate(const RingBuffer<LearnerState> &trace, std::size_t first
 
 } // namespace
 
-PulseChart::PulseChart(QWidget *parent) : QChartView(parent)
+PulseChart::PulseChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
 {
-    QChart *chart = ChartStyle::makeChart(tr("Output pulses p_i(t)"));
-    setChart(chart);
+    QChart *chart = this->chart();
     ChartStyle::prepareView(this);
 
     m_signal = new QLineSeries;
@@ -116,7 +115,9 @@ void PulseChart::refresh()
         else
             hi = mid;
     }
-    const int maxPoints = std::max(200, 2 * int(chart()->plotArea().width()));
+    // Two points per pixel of the plot, and never fewer than 1000: the plot area is empty until
+    // the view is first shown.
+    const int maxPoints = std::max(1000, 2 * int(chart()->plotArea().width()));
     for (int leg = 0; leg < kLegCount; ++leg)
         m_pulses[leg]->replace(
             decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));

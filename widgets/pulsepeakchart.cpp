@@ -11,10 +11,9 @@
 
 using namespace gaitlab;
 
-PulsePeakChart::PulsePeakChart(QWidget *parent) : QChartView(parent)
+PulsePeakChart::PulsePeakChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Pulse peak per cycle")), parent)
 {
-    QChart *chart = ChartStyle::makeChart(tr("Pulse peak per cycle"));
-    setChart(chart);
+    QChart *chart = this->chart();
     ChartStyle::prepareView(this);
     for (int leg = 0; leg < kLegCount; ++leg) {
         auto *series = new QLineSeries;

@@ -107,3 +107,18 @@ TEST(Settings, TableCoversEveryField)
     for (std::size_t k = 0; k < sizeof(Settings) / sizeof(double); ++k)
         EXPECT_EQ(first[k], 0.0) << "field " << k << " has no row";
 }
+
+TEST(Settings, ParsesNumbersIndependentlyOfTheLocale)
+{
+    EXPECT_EQ(*parseNumber("0.02"), 0.02);
+    EXPECT_EQ(*parseNumber("+1.5"), 1.5);
+    EXPECT_EQ(*parseNumber("-3e-2"), -0.03);
+    EXPECT_TRUE(std::isnan(*parseNumber("nan")));
+    EXPECT_TRUE(std::isinf(*parseNumber("1e400")));
+    EXPECT_FALSE(parseNumber("0,02").has_value());
+    EXPECT_FALSE(parseNumber(" 1").has_value());
+    EXPECT_FALSE(parseNumber("1 ").has_value());
+    EXPECT_FALSE(parseNumber("").has_value());
+    EXPECT_FALSE(parseNumber("abc").has_value());
+    EXPECT_FALSE(parseNumber("0x1p3").has_value());
+}
