@@ -35,8 +35,8 @@ std::optional<double> parseDphiText(const QString &text, QString *error)
 {
     const auto value = gaitlab::parseDphi(text.toStdString());
     if (!value) {
-        *error = QStringLiteral("--dphi '%1' is not a number, a pi fraction or a gait name")
-                     .arg(text);
+        *error =
+            QStringLiteral("--dphi '%1' is not a number, a pi fraction or a gait name").arg(text);
         return std::nullopt;
     }
     if (const auto problem = gaitlab::validateDphi(*value)) {
@@ -55,8 +55,7 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         result.error = QStringLiteral("no command given; one of learn, walk, bench, sweep");
         return result;
     }
-    if (arguments.first() == "--help" || arguments.first() == "-h" ||
-        arguments.first() == "help") {
+    if (arguments.first() == "--help" || arguments.first() == "-h" || arguments.first() == "help") {
         result.helpText = usage();
         return result;
     }
@@ -99,8 +98,8 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         return result;
     }
     if (!parser.positionalArguments().isEmpty()) {
-        result.error = QStringLiteral("unexpected argument '%1'")
-                           .arg(parser.positionalArguments().first());
+        result.error =
+            QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first());
         return result;
     }
     const auto fail = [&result](const QString &message) {
@@ -111,7 +110,8 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     if (parser.isSet(method)) {
         const auto parsed = gaitlab::parseMethod(parser.value(method).toStdString());
         if (!parsed)
-            return fail(QStringLiteral("unknown method '%1'; plm or snm").arg(parser.value(method)));
+            return fail(
+                QStringLiteral("unknown method '%1'; plm or snm").arg(parser.value(method)));
         args.method = *parsed;
     }
     if (parser.isSet(dphi)) {
@@ -127,8 +127,8 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             if (!from || !to)
                 return fail(error);
             if (!step || !std::isfinite(*step) || *step <= 0.0)
-                return fail(QStringLiteral("--dphi STEP '%1' must be a positive number")
-                                .arg(parts[2]));
+                return fail(
+                    QStringLiteral("--dphi STEP '%1' must be a positive number").arg(parts[2]));
             if (*to < *from)
                 return fail(QStringLiteral("--dphi TO must not be below FROM"));
             if ((*to - *from) / *step > 10000.0)

@@ -5,7 +5,13 @@
 #include "cliarguments.h"
 
 // Exit codes of gaitlab-cli.
-enum CliExit { CliOk = 0, CliInternalError = 1, CliBadArguments = 2, CliDiverged = 3 };
+enum CliExit
+{
+    CliOk = 0,
+    CliInternalError = 1,
+    CliBadArguments = 2,
+    CliDiverged = 3
+};
 
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err);
 int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err);

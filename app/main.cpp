@@ -36,29 +36,36 @@ int main(int argc, char *argv[])
     parser.addHelpOption();
     parser.addVersionOption();
     const QCommandLineOption method({QStringLiteral("m"), QStringLiteral("method")},
-                                    QStringLiteral("Learner: plm or snm."), QStringLiteral("method"));
-    const QCommandLineOption dphi(QStringLiteral("dphi"),
-                                  QStringLiteral("Phase offset: radians, pi/3-style, wave, transition or tripod."),
-                                  QStringLiteral("value"));
-    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Seed of the initial weights."),
+                                    QStringLiteral("Learner: plm or snm."),
+                                    QStringLiteral("method"));
+    const QCommandLineOption dphi(
+        QStringLiteral("dphi"),
+        QStringLiteral("Phase offset: radians, pi/3-style, wave, transition or tripod."),
+        QStringLiteral("value"));
+    const QCommandLineOption seed(QStringLiteral("seed"),
+                                  QStringLiteral("Seed of the initial weights."),
                                   QStringLiteral("n"));
     const QCommandLineOption speed(QStringLiteral("speed"),
                                    QStringLiteral("Speed factor, 1 = 100 iterations per second."),
                                    QStringLiteral("factor"));
-    const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start learning immediately."));
-    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                        QStringLiteral("Learn, render the window to FILE.png and exit."),
-                                        QStringLiteral("file"));
-    const QCommandLineOption iterations(QStringLiteral("iterations"),
-                                        QStringLiteral("Iterations to learn before the screenshot (default 20000)."),
-                                        QStringLiteral("n"), QStringLiteral("20000"));
-    const QCommandLineOption size(QStringLiteral("size"),
-                                  QStringLiteral("Window size for the screenshot, WxH (default 1600x1000)."),
-                                  QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+    const QCommandLineOption run(QStringLiteral("run"),
+                                 QStringLiteral("Start learning immediately."));
+    const QCommandLineOption screenshot(
+        QStringLiteral("screenshot"),
+        QStringLiteral("Learn, render the window to FILE.png and exit."), QStringLiteral("file"));
+    const QCommandLineOption iterations(
+        QStringLiteral("iterations"),
+        QStringLiteral("Iterations to learn before the screenshot (default 20000)."),
+        QStringLiteral("n"), QStringLiteral("20000"));
+    const QCommandLineOption size(
+        QStringLiteral("size"),
+        QStringLiteral("Window size for the screenshot, WxH (default 1600x1000)."),
+        QStringLiteral("WxH"), QStringLiteral("1600x1000"));
     parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size});
     parser.process(app);
     if (!parser.positionalArguments().isEmpty())
-        return fail(QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
+        return fail(
+            QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
 
     const bool shooting = parser.isSet(screenshot);
     MainWindow window;
@@ -72,7 +79,8 @@ int main(int argc, char *argv[])
     if (parser.isSet(method)) {
         const auto parsed = gaitlab::parseMethod(parser.value(method).toStdString());
         if (!parsed)
-            return fail(QStringLiteral("--method must be plm or snm, not '%1'").arg(parser.value(method)));
+            return fail(
+                QStringLiteral("--method must be plm or snm, not '%1'").arg(parser.value(method)));
         session.method = *parsed;
         changed = true;
     }
@@ -90,7 +98,8 @@ int main(int argc, char *argv[])
         bool ok = false;
         session.seed = parser.value(seed).toULongLong(&ok);
         if (!ok)
-            return fail(QStringLiteral("--seed must be a whole number, not '%1'").arg(parser.value(seed)));
+            return fail(
+                QStringLiteral("--seed must be a whole number, not '%1'").arg(parser.value(seed)));
         changed = true;
     }
     if (changed) {
@@ -104,7 +113,8 @@ int main(int argc, char *argv[])
         const double factor = parser.value(speed).toDouble(&ok);
         if (!ok || !(factor >= Simulation::kMinSpeed && factor <= Simulation::kMaxSpeed))
             return fail(QStringLiteral("--speed must be in [%1, %2]")
-                            .arg(Simulation::kMinSpeed).arg(Simulation::kMaxSpeed));
+                            .arg(Simulation::kMinSpeed)
+                            .arg(Simulation::kMaxSpeed));
         window.simulation()->setSpeed(factor);
     }
 
@@ -127,9 +137,11 @@ int main(int argc, char *argv[])
         QApplication::processEvents();
         QString error;
         if (!ViewExporter::savePng(&window, parser.value(screenshot), 1.0, &error))
-            return fail(QStringLiteral("could not write %1: %2").arg(parser.value(screenshot), error));
+            return fail(
+                QStringLiteral("could not write %1: %2").arg(parser.value(screenshot), error));
         if (const auto &divergence = window.simulation()->divergence())
-            std::fprintf(stderr, "gaitlab: %s\n", qPrintable(window.simulation()->divergenceMessage()));
+            std::fprintf(stderr, "gaitlab: %s\n",
+                         qPrintable(window.simulation()->divergenceMessage()));
         return 0;
     }
 

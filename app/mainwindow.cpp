@@ -62,8 +62,9 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
             m_simulation->reset();
         m_banner->hide();
     });
-    connect(m_panel, &ParameterPanel::refused, this,
-            [this](const QString &message) { statusBar()->showMessage(tr("Refused: %1").arg(message), 8000); });
+    connect(m_panel, &ParameterPanel::refused, this, [this](const QString &message) {
+        statusBar()->showMessage(tr("Refused: %1").arg(message), 8000);
+    });
     resize(1500, 940);
     updateStatus();
 }
@@ -83,15 +84,14 @@ void MainWindow::buildViews()
     {
         QWidget *view;
         const char *name;
-    } views[] = {{m_limitCycle, QT_TR_NOOP("Limit cycle")},
-                 {m_phaseCircle, QT_TR_NOOP("Phase circle")},
-                 {m_hexapod, QT_TR_NOOP("Hexapod")},
-                 {m_pulses, QT_TR_NOOP("Pulses")},
-                 {m_gaitDiagram, QT_TR_NOOP("Gait diagram")},
-                 {m_phaseSpeed, QT_TR_NOOP("Phase speed")},
-                 {m_pulsePeaks, QT_TR_NOOP("Pulse peaks")}};
+    } views[] = {
+        {m_limitCycle, QT_TR_NOOP("Limit cycle")},   {m_phaseCircle, QT_TR_NOOP("Phase circle")},
+        {m_hexapod, QT_TR_NOOP("Hexapod")},          {m_pulses, QT_TR_NOOP("Pulses")},
+        {m_gaitDiagram, QT_TR_NOOP("Gait diagram")}, {m_phaseSpeed, QT_TR_NOOP("Phase speed")},
+        {m_pulsePeaks, QT_TR_NOOP("Pulse peaks")}};
     for (const auto &v : views) {
-        v.view->setObjectName(QString::fromLatin1(v.name).toLower().replace(QLatin1Char(' '), QLatin1Char('-')));
+        v.view->setObjectName(
+            QString::fromLatin1(v.name).toLower().replace(QLatin1Char(' '), QLatin1Char('-')));
         v.view->setAccessibleName(tr(v.name));
         ViewExporter::attach(v.view, tr(v.name));
     }
@@ -202,11 +202,13 @@ void MainWindow::buildMenus()
                     &MainWindow::saveSessionInteractively);
     QMenu *presets = file->addMenu(tr("&Presets"));
     const QDir presetDir(QStringLiteral(":/presets"));
-    for (const QString &name : presetDir.entryList({QStringLiteral("*.gaitlab")}, QDir::Files, QDir::Name)) {
+    for (const QString &name :
+         presetDir.entryList({QStringLiteral("*.gaitlab")}, QDir::Files, QDir::Name)) {
         const QString path = presetDir.filePath(name);
         QString title = QFileInfo(name).completeBaseName();
         QString error;
-        if (const auto session = SessionFile::load(path, &error); session && !session->name.isEmpty())
+        if (const auto session = SessionFile::load(path, &error);
+            session && !session->name.isEmpty())
             title = session->name;
         presets->addAction(title, this, [this, path] { loadPreset(path); });
     }
@@ -217,13 +219,14 @@ void MainWindow::buildMenus()
     {
         QWidget *view;
         QString name;
-    } views[] = {{m_limitCycle, tr("Limit cycle")}, {m_phaseCircle, tr("Phase circle")},
-                 {m_hexapod, tr("Hexapod")},        {m_pulses, tr("Pulses")},
+    } views[] = {{m_limitCycle, tr("Limit cycle")},   {m_phaseCircle, tr("Phase circle")},
+                 {m_hexapod, tr("Hexapod")},          {m_pulses, tr("Pulses")},
                  {m_gaitDiagram, tr("Gait diagram")}, {m_phaseSpeed, tr("Phase speed")},
                  {m_pulsePeaks, tr("Pulse peaks")}};
     for (const auto &v : views)
         ViewExporter::addActions(exportMenu->addMenu(v.name), v.view, v.name);
-    ViewExporter::addActions(exportMenu->addMenu(tr("Δφ sweep")), m_sweep->chartView(), tr("Δφ sweep"));
+    ViewExporter::addActions(exportMenu->addMenu(tr("Δφ sweep")), m_sweep->chartView(),
+                             tr("Δφ sweep"));
     exportMenu->addSeparator();
     exportMenu->addAction(tr("Whole window as PNG…"), this, &MainWindow::exportWindowInteractively);
     exportMenu->addAction(tr("Traces as CSV…"), this, &MainWindow::exportTracesInteractively);
@@ -233,7 +236,8 @@ void MainWindow::buildMenus()
     QMenu *run = menuBar()->addMenu(tr("&Run"));
     QAction *play = run->addAction(tr("&Play / pause"));
     play->setShortcut(Qt::Key_Space);
-    connect(play, &QAction::triggered, this, [this] { m_simulation->setRunning(!m_simulation->isRunning()); });
+    connect(play, &QAction::triggered, this,
+            [this] { m_simulation->setRunning(!m_simulation->isRunning()); });
     QAction *step = run->addAction(tr("&Step one iteration"));
     step->setShortcut(Qt::Key_Period);
     connect(step, &QAction::triggered, this, [this] {
@@ -245,7 +249,8 @@ void MainWindow::buildMenus()
     connect(step100, &QAction::triggered, this, [this] {
         m_simulation->pause();
         const double period = m_simulation->learner().cpgPeriod();
-        m_simulation->step(period > 0.0 ? std::int64_t(period / m_simulation->settings().dt + 0.5) : 222);
+        m_simulation->step(period > 0.0 ? std::int64_t(period / m_simulation->settings().dt + 0.5)
+                                        : 222);
     });
     run->addAction(tr("&Reset learner"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
                    [this] { m_simulation->reset(); });
@@ -254,15 +259,17 @@ void MainWindow::buildMenus()
                    [this] { m_simulation->perturbCpg(); });
     run->addSeparator();
     for (double speed : {1.0, 10.0, 100.0, 1000.0})
-        run->addAction(tr("Speed %1×").arg(speed), this, [this, speed] { m_simulation->setSpeed(speed); });
+        run->addAction(tr("Speed %1×").arg(speed), this,
+                       [this, speed] { m_simulation->setSpeed(speed); });
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     view->addAction(m_panelDock->toggleViewAction());
     view->addAction(m_metricsDock->toggleViewAction());
     QMenu *projection = view->addMenu(tr("Limit-cycle &projection"));
     for (int p = 0; p < LimitCycleView::ProjectionCount; ++p)
-        projection->addAction(LimitCycleView::projectionName(LimitCycleView::Projection(p)), this,
-                              [this, p] { m_limitCycle->setProjection(LimitCycleView::Projection(p)); });
+        projection->addAction(
+            LimitCycleView::projectionName(LimitCycleView::Projection(p)), this,
+            [this, p] { m_limitCycle->setProjection(LimitCycleView::Projection(p)); });
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About GaitLab"), this, [this] {
@@ -278,15 +285,15 @@ void MainWindow::buildMenus()
 void MainWindow::updateStatus()
 {
     const LearnerState &s = m_simulation->state();
-    m_statusLabel->setText(tr("%1 · %2 · Δφ %3 · iteration %4 · t %5 · %6")
-                               .arg(QString::fromLatin1(methodName(m_simulation->method())).toUpper())
-                               .arg(m_sessionName.isEmpty() ? tr("seed %1").arg(m_simulation->seed())
-                                                            : m_sessionName)
-                               .arg(m_simulation->dphi(), 0, 'f', 4)
-                               .arg(s.iteration)
-                               .arg(s.time, 0, 'f', 2)
-                               .arg(m_simulation->isRunning() ? tr("running %1×").arg(m_simulation->speed())
-                                                              : tr("paused")));
+    m_statusLabel->setText(
+        tr("%1 · %2 · Δφ %3 · iteration %4 · t %5 · %6")
+            .arg(QString::fromLatin1(methodName(m_simulation->method())).toUpper())
+            .arg(m_sessionName.isEmpty() ? tr("seed %1").arg(m_simulation->seed()) : m_sessionName)
+            .arg(m_simulation->dphi(), 0, 'f', 4)
+            .arg(s.iteration)
+            .arg(s.time, 0, 'f', 2)
+            .arg(m_simulation->isRunning() ? tr("running %1×").arg(m_simulation->speed())
+                                           : tr("paused")));
 }
 
 void MainWindow::refreshViews()
@@ -341,8 +348,8 @@ bool MainWindow::openSession(const QString &path, QString *error)
     const auto session = SessionFile::load(path, &problem);
     if (session && applySession(*session, &problem))
         return true;
-    const QString message =
-        tr("%1 was not loaded: %2. The current state is kept.").arg(QFileInfo(path).fileName(), problem);
+    const QString message = tr("%1 was not loaded: %2. The current state is kept.")
+                                .arg(QFileInfo(path).fileName(), problem);
     showProblem(message);
     if (error)
         *error = message;
@@ -356,7 +363,8 @@ bool MainWindow::saveSession(const QString &path, QString *error)
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
         return true;
     }
-    const QString message = tr("Could not save %1: %2").arg(QDir::toNativeSeparators(path), problem);
+    const QString message =
+        tr("Could not save %1: %2").arg(QDir::toNativeSeparators(path), problem);
     showProblem(message);
     if (error)
         *error = message;
@@ -390,7 +398,8 @@ void MainWindow::openSessionInteractively()
 {
     QSettings settings;
     const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open session"), settings.value(QStringLiteral("files/sessions"), QDir::homePath()).toString(),
+        this, tr("Open session"),
+        settings.value(QStringLiteral("files/sessions"), QDir::homePath()).toString(),
         tr("GaitLab sessions (*.gaitlab);;All files (*)"));
     if (path.isEmpty())
         return;
@@ -403,10 +412,11 @@ void MainWindow::openSessionInteractively()
 void MainWindow::saveSessionInteractively()
 {
     QSettings settings;
-    const QString dir = settings.value(QStringLiteral("files/sessions"), QDir::homePath()).toString();
-    QString path = QFileDialog::getSaveFileName(this, tr("Save session"),
-                                                QDir(dir).filePath(QStringLiteral("session.gaitlab")),
-                                                tr("GaitLab sessions (*.gaitlab)"));
+    const QString dir =
+        settings.value(QStringLiteral("files/sessions"), QDir::homePath()).toString();
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Save session"), QDir(dir).filePath(QStringLiteral("session.gaitlab")),
+        tr("GaitLab sessions (*.gaitlab)"));
     if (path.isEmpty())
         return;
     if (!path.endsWith(QStringLiteral(".gaitlab")))
@@ -418,8 +428,8 @@ void MainWindow::saveSessionInteractively()
 void MainWindow::exportTracesInteractively()
 {
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export traces as CSV"), QDir::home().filePath(QStringLiteral("gaitlab-trace.csv")),
-        tr("CSV files (*.csv)"));
+        this, tr("Export traces as CSV"),
+        QDir::home().filePath(QStringLiteral("gaitlab-trace.csv")), tr("CSV files (*.csv)"));
     if (path.isEmpty())
         return;
     QString error;
@@ -460,16 +470,20 @@ void MainWindow::restorePersistentState()
     // The last learner set-up (not its state: that is what sessions and autosave are for).
     Session session = currentSession();
     session.state.reset();
-    const auto method = parseMethod(settings.value(QStringLiteral("learner/method"), QStringLiteral("plm"))
-                                        .toString().toStdString());
+    const auto method =
+        parseMethod(settings.value(QStringLiteral("learner/method"), QStringLiteral("plm"))
+                        .toString()
+                        .toStdString());
     if (method)
         session.method = *method;
     session.dphi = settings.value(QStringLiteral("learner/dphi"), session.dphi).toDouble();
-    session.seed = settings.value(QStringLiteral("learner/seed"), qulonglong(session.seed)).toULongLong();
+    session.seed =
+        settings.value(QStringLiteral("learner/seed"), qulonglong(session.seed)).toULongLong();
     for (const ParameterInfo &info : parameterTable())
         session.settings.*info.field =
-            settings.value(QStringLiteral("learner/settings/%1").arg(QString::fromUtf8(info.key)),
-                           session.settings.*info.field)
+            settings
+                .value(QStringLiteral("learner/settings/%1").arg(QString::fromUtf8(info.key)),
+                       session.settings.*info.field)
                 .toDouble();
     QString error;
     if (!applySession(session, &error))
@@ -487,7 +501,8 @@ void MainWindow::savePersistentState() const
     settings.setValue(QStringLiteral("window/bottom"), m_bottom->saveState());
     settings.setValue(QStringLiteral("window/bottomRight"), m_bottomRight->saveState());
     settings.setValue(QStringLiteral("view/projection"), int(m_limitCycle->projection()));
-    settings.setValue(QStringLiteral("learner/method"), QString::fromLatin1(methodName(m_simulation->method())));
+    settings.setValue(QStringLiteral("learner/method"),
+                      QString::fromLatin1(methodName(m_simulation->method())));
     settings.setValue(QStringLiteral("learner/dphi"), m_simulation->dphi());
     settings.setValue(QStringLiteral("learner/seed"), qulonglong(m_simulation->seed()));
     for (const ParameterInfo &info : parameterTable())
@@ -514,7 +529,8 @@ void MainWindow::offerRecovery()
     const auto session = probe.recoverable(&error);
     if (!session) {
         if (!error.isEmpty())
-            statusBar()->showMessage(tr("An autosave was found but not usable: %1").arg(error), 10000);
+            statusBar()->showMessage(tr("An autosave was found but not usable: %1").arg(error),
+                                     10000);
         return;
     }
     const auto answer = QMessageBox::question(

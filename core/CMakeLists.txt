@@ -23,9 +23,9 @@ add_library(gaitlab_core STATIC
     phaseweights.cpp
     seededrandom.h
     settings.cpp settings.h
-    statecsv.cpp statecsv.h
     specialnorm.cpp specialnorm.h
     specialnormlearnerbatch.cpp specialnormlearnerbatch.h
+    statecsv.cpp statecsv.h
     supportpolygon.cpp supportpolygon.h
     trainingsignal.cpp
     vicinity.h

@@ -9,10 +9,16 @@
 
 namespace gaitlab {
 
-inline double clip(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+inline double clip(double x, double lo, double hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
 
 // Eq. 24.
-inline double bump(double x) { return x <= 1.0 ? 1.0 - x * x : 0.0; }
+inline double bump(double x)
+{
+    return x <= 1.0 ? 1.0 - x * x : 0.0;
+}
 
 // Eq. 29 with erratum E1: the signed circular difference in (-pi, pi] of two values in
 // [0, 2pi). The thesis's sign(x)(2pi - |x|) maps 1.5pi to +0.5pi; the difference is -0.5pi.

@@ -79,8 +79,7 @@ GaitCommand GaitDriver::step(const std::array<double, kLegCount> &pulses, double
         ++m_triggers[leg];
         result.swing[leg] = true;
         // Touch down on the iteration a peak at (peak + swing duration) would be seen.
-        result.swingTime[leg] =
-            wholeIterations(std::round(offset + result.swingDuration / dt), dt);
+        result.swingTime[leg] = wholeIterations(std::round(offset + result.swingDuration / dt), dt);
     }
     return result;
 }

@@ -10,10 +10,10 @@ namespace gaitlab {
 // What the gait driver asks of the hexapod for one iteration.
 struct GaitCommand
 {
-    std::array<bool, kLegCount> swing{};         // start this leg's swing now
-    std::array<double, kLegCount> swingTime{};   // seconds until its touchdown (when swing)
-    double stanceDuration = 0.0;                 // T - swing duration, seconds; 0: no gait yet
-    double swingDuration = 0.0;                  // dphi / 2pi * T, seconds
+    std::array<bool, kLegCount> swing{};       // start this leg's swing now
+    std::array<double, kLegCount> swingTime{}; // seconds until its touchdown (when swing)
+    double stanceDuration = 0.0;               // T - swing duration, seconds; 0: no gait yet
+    double swingDuration = 0.0;                // dphi / 2pi * T, seconds
 };
 
 // Turns the six output pulses into swing triggers (SPEC §7, §8): a leg's swing starts at

@@ -43,8 +43,7 @@ void scoreGait(GaitMeasurement &gait, double dphi)
     for (int leg = 0; leg < kLegCount; ++leg) {
         gait.target[leg] = wrapTwoPi(phi[leg] - phi[kReferenceLeg]);
         gait.error[leg] = circularDifference(gait.phase[leg] - gait.target[leg]);
-        const double mirrored =
-            circularDifference(wrapTwoPi(-gait.phase[leg]) - gait.target[leg]);
+        const double mirrored = circularDifference(wrapTwoPi(-gait.phase[leg]) - gait.target[leg]);
         gait.gaitError = std::max(gait.gaitError, std::fabs(gait.error[leg]));
         gait.mirroredError = std::max(gait.mirroredError, std::fabs(mirrored));
     }

@@ -6,14 +6,13 @@ namespace gaitlab {
 
 HexapodWalk::HexapodWalk(const HexapodConfig &config, bool idealPhases)
     : m_world(config), m_ideal(idealPhases)
-{
-}
+{}
 
 void HexapodWalk::step(const std::array<double, kLegCount> &pulses, double period, double dphi,
                        double dt)
 {
-    m_lastCommand = m_ideal ? m_driver.stepIdeal(period, dphi, dt)
-                            : m_driver.step(pulses, period, dphi, dt);
+    m_lastCommand =
+        m_ideal ? m_driver.stepIdeal(period, dphi, dt) : m_driver.step(pulses, period, dphi, dt);
     m_world.step(dt, m_lastCommand);
 }
 

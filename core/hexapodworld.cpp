@@ -12,12 +12,12 @@ namespace gaitlab {
 
 namespace {
 
-constexpr double kScale = 10.0;        // Box2D units per metre (1 unit = 1 dm)
-constexpr double kMaxSubstep = 0.005;  // s
+constexpr double kScale = 10.0;       // Box2D units per metre (1 unit = 1 dm)
+constexpr double kMaxSubstep = 0.005; // s
 constexpr int kMaxSubsteps = 200;
 constexpr int kVelocityIterations = 12;
 constexpr int kPositionIterations = 6;
-constexpr double kFootRadius = 0.012;  // m, only for drawing and the fixture
+constexpr double kFootRadius = 0.012;   // m, only for drawing and the fixture
 constexpr double kMaxStanceSpeed = 1.0; // m/s, a cap for absurd periods
 constexpr double kMaxSwingSpeed = 3.0;  // m/s
 constexpr double kHandoverIterations = 2.0;
@@ -270,10 +270,9 @@ void HexapodWorld::step(double dt, const GaitCommand &command)
     }
 
     const double stanceDuration = command.stanceDuration;
-    const double stanceSpeed =
-        std::isfinite(stanceDuration) && stanceDuration > 0.0
-            ? std::min(m_config.stepLength / stanceDuration, kMaxStanceSpeed)
-            : 0.0;
+    const double stanceSpeed = std::isfinite(stanceDuration) && stanceDuration > 0.0
+                                   ? std::min(m_config.stepLength / stanceDuration, kMaxStanceSpeed)
+                                   : 0.0;
     const double posteriorLimit = -0.75 * m_config.stepLength; // PEP plus a little overshoot
     const int substeps =
         std::clamp(static_cast<int>(std::ceil(dt / kMaxSubstep - 1e-9)), 1, kMaxSubsteps);

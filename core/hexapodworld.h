@@ -21,16 +21,16 @@ namespace gaitlab {
 // The robot and its options. Lengths in metres, masses in kilograms, PhantomX-like.
 struct HexapodConfig
 {
-    double stepLength = 0.05;    // foot travel AEP -> PEP along the trunk, [0.005, 0.1]
-    double trunkLength = 0.2;    // along x
-    double trunkWidth = 0.12;    // along y
-    double hipSpacing = 0.08;    // front and hind hips at +-hipSpacing from the centre
-    double legReach = 0.1;       // neutral foot this far sideways from its hip
+    double stepLength = 0.05; // foot travel AEP -> PEP along the trunk, [0.005, 0.1]
+    double trunkLength = 0.2; // along x
+    double trunkWidth = 0.12; // along y
+    double hipSpacing = 0.08; // front and hind hips at +-hipSpacing from the centre
+    double legReach = 0.1;    // neutral foot this far sideways from its hip
     double trunkMass = 2.0;
-    double footMass = 0.15;      // a leg's moving mass, lumped at the foot
-    double linearDamping = 4.0;  // 1/s, ground friction of the trunk
-    double angularDamping = 4.0; // 1/s
-    double maxLegForce = 50.0;   // N, what one leg's drive can exert along the trunk
+    double footMass = 0.15;                 // a leg's moving mass, lumped at the foot
+    double linearDamping = 4.0;             // 1/s, ground friction of the trunk
+    double angularDamping = 4.0;            // 1/s
+    double maxLegForce = 50.0;              // N, what one leg's drive can exert along the trunk
     std::array<bool, kLegCount> disabled{}; // a disabled leg never touches down
 };
 
@@ -38,27 +38,27 @@ struct HexapodConfig
 struct HexapodReport
 {
     std::int64_t iterations = 0;
-    double time = 0.0;            // simulated seconds
-    double distance = 0.0;        // straight-line displacement of the centre of mass, m
-    double forwardDistance = 0.0; // its component along the initial heading, m
-    double pathLength = 0.0;      // length of the centre of mass's path, m
-    double speed = 0.0;           // distance / time, m/s
-    double headingDriftDeg = 0.0; // trunk heading minus the initial heading, degrees
+    double time = 0.0;               // simulated seconds
+    double distance = 0.0;           // straight-line displacement of the centre of mass, m
+    double forwardDistance = 0.0;    // its component along the initial heading, m
+    double pathLength = 0.0;         // length of the centre of mass's path, m
+    double speed = 0.0;              // distance / time, m/s
+    double headingDriftDeg = 0.0;    // trunk heading minus the initial heading, degrees
     double travelDirectionDeg = 0.0; // direction of the displacement vs the initial heading
     double minStabilityMargin = 0.0; // m, negative when it was ever statically unstable
     double unstableTime = 0.0;       // seconds statically unstable
     double unstableFraction = 0.0;   // unstableTime / time
-    std::array<std::int64_t, kLegCount> steps{};     // completed swings (touchdowns) per leg
-    std::array<double, kLegCount> stanceFraction{};  // share of time each foot was down
-    int maxSwinging = 0; // most legs in swing at once
+    std::array<std::int64_t, kLegCount> steps{};    // completed swings (touchdowns) per leg
+    std::array<double, kLegCount> stanceFraction{}; // share of time each foot was down
+    int maxSwinging = 0;                            // most legs in swing at once
 };
 
 struct LegSnapshot
 {
     bool enabled = true;
     bool stance = true;
-    Point2 hip;            // world, m
-    Point2 foot;           // world, m
+    Point2 hip;             // world, m
+    Point2 foot;            // world, m
     double excursion = 0.0; // foot along the trunk from its neutral point, m (+ forwards)
     double swingElapsed = 0.0;
     double swingTime = 0.0;
@@ -110,9 +110,9 @@ public:
     Point2 hipPosition(int leg) const;
     Point2 anteriorExtreme(int leg) const;  // AEP in world coordinates
     Point2 posteriorExtreme(int leg) const; // PEP
-    Point2 trunkPosition() const; // centre of mass
-    double trunkHeading() const;  // radians, counter-clockwise from +x
-    Point2 trunkVelocity() const; // m/s
+    Point2 trunkPosition() const;           // centre of mass
+    double trunkHeading() const;            // radians, counter-clockwise from +x
+    Point2 trunkVelocity() const;           // m/s
     double trunkAngularVelocity() const;
     std::vector<Point2> trunkOutline() const;
     std::vector<Point2> supportPolygon() const { return m_hull; }

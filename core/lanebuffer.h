@@ -18,9 +18,8 @@
 // Put before a function that runs a kernel over lanes: GCC builds it for x86-64-v4 (AVX-512),
 // x86-64-v3 (AVX2) and the baseline and picks the best variant the CPU has at load time.
 // Every variant computes the same IEEE operations (no contraction), so the bits match.
-#if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && \
-    defined(__x86_64__)
-#define GAITLAB_LANE_KERNEL \
+#if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define GAITLAB_LANE_KERNEL                                                                        \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define GAITLAB_LANE_KERNEL

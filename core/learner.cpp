@@ -97,9 +97,9 @@ std::optional<std::string> Learner::restore(const LearnerState &state)
         return true;
     };
     bool ok = finite(state.y) && finite(state.eps) && finite(state.m) && finite(state.wSig) &&
-              std::isfinite(state.epsSig) && std::isfinite(state.s) &&
-              std::isfinite(state.sPrev) && std::isfinite(state.sPrev2) &&
-              std::isfinite(state.p) && std::isfinite(state.a) && state.iteration >= 0;
+              std::isfinite(state.epsSig) && std::isfinite(state.s) && std::isfinite(state.sPrev) &&
+              std::isfinite(state.sPrev2) && std::isfinite(state.p) && std::isfinite(state.a) &&
+              state.iteration >= 0;
     for (const Vec4 &w : state.w)
         ok = ok && finite(w);
     if (!ok)

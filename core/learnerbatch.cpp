@@ -14,8 +14,7 @@ LearnerBatch::LearnerBatch(Method method, int components, std::size_t instances,
                            const Settings &settings, double dphi)
     : m_lanes(components, instances), m_settings(settings), m_dphi(dphi), m_method(method),
       m_divergence(instances)
-{
-}
+{}
 
 std::unique_ptr<LearnerBatch> LearnerBatch::create(Method method, std::size_t instances,
                                                    const Settings &settings, double dphi)

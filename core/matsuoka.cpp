@@ -5,8 +5,8 @@
 namespace gaitlab {
 
 GAITLAB_LANE_KERNEL
-void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim],
-                       std::size_t n, const MatsuokaParameters &cpg, double dt)
+void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim], std::size_t n,
+                       const MatsuokaParameters &cpg, double dt)
 {
     const double *__restrict u1c = cur[0];
     const double *__restrict u2c = cur[1];

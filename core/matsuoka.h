@@ -46,7 +46,7 @@ inline Vec4 matsuokaStep(Vec4 y, const MatsuokaParameters &cpg, double dt)
 }
 
 // Steps lanes [0, n) of a structure-of-arrays CPG state from cur to next.
-void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim],
-                       std::size_t n, const MatsuokaParameters &cpg, double dt);
+void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim], std::size_t n,
+                       const MatsuokaParameters &cpg, double dt);
 
 } // namespace gaitlab

@@ -2,7 +2,10 @@
 
 namespace gaitlab {
 
-void PeriodDetector::reset() { *this = PeriodDetector(); }
+void PeriodDetector::reset()
+{
+    *this = PeriodDetector();
+}
 
 bool PeriodDetector::feed(double signal, double time)
 {

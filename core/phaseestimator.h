@@ -25,9 +25,8 @@ inline double signalGate(double s, double threshold, double gain)
 // p is reset to 1 and a learns from p just before the reset (Eq. 47): a := a - kappa p(t-),
 // so a settles at -1/T. The first reset only starts the learner with a := a0.
 // sPrev2, sPrev, s are the training signal two steps ago, one step ago and now.
-inline void phaseEstimatorStep(double &p, double &a, double &started, double &resets,
-                               double sPrev2, double sPrev, double s,
-                               const PhaseEstimatorParameters &parameters)
+inline void phaseEstimatorStep(double &p, double &a, double &started, double &resets, double sPrev2,
+                               double sPrev, double s, const PhaseEstimatorParameters &parameters)
 {
     const bool peak = sPrev2 <= sPrev && sPrev > s &&
                       signalGate(sPrev, parameters.sigThreshold, parameters.sigGain) > 0.5;

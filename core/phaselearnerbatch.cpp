@@ -10,10 +10,12 @@
 
 namespace gaitlab {
 
-double estimatedPhase(double p) { return wrapTwoPi(kTwoPi * (1.0 - p)); }
+double estimatedPhase(double p)
+{
+    return wrapTwoPi(kTwoPi * (1.0 - p));
+}
 
-PhaseLearnerBatch::PhaseLearnerBatch(std::size_t instances, const Settings &settings,
-                                     double dphi)
+PhaseLearnerBatch::PhaseLearnerBatch(std::size_t instances, const Settings &settings, double dphi)
     : LearnerBatch(Method::Plm, kComponents, instances, settings, dphi)
 {
     reset(std::vector<std::uint64_t>(instances, 1));
@@ -27,8 +29,7 @@ void PhaseLearnerBatch::computeNext(std::size_t begin, std::size_t end)
         cur[k] = m_lanes.cur(kY + k) + begin;
         next[k] = m_lanes.next(kY + k) + begin;
     }
-    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings),
-                      m_settings.dt);
+    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
     stepCycleWeights(m_lanes, m_settings, begin, end);
     stepPhaseWeights(m_lanes, m_settings, m_dphi, begin, end);
     stepTrainingSignal(m_lanes, m_settings, time(), begin, end);

@@ -40,10 +40,10 @@ protected:
 
 // The three PLM kernels. Each reads lanes [begin, end) of lanes.cur() and writes its own
 // components of those lanes of next().
-void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi,
-                      std::size_t begin, std::size_t end);
-void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time,
-                        std::size_t begin, std::size_t end);
+void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi, std::size_t begin,
+                      std::size_t end);
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time, std::size_t begin,
+                        std::size_t end);
 void stepCycleWeights(LaneBuffer &lanes, const Settings &settings, std::size_t begin,
                       std::size_t end);
 

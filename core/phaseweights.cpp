@@ -18,14 +18,20 @@ inline double wrapPhase(double x)
     return r >= kTwoPi ? r - kTwoPi : (r < 0.0 ? r + kTwoPi : r);
 }
 
-inline double repulsionGate(double d) { return 1.0 - clip(std::fabs(d / kPi), 0.0, 1.0); }
-inline double offsetGate(double d) { return clip(std::fabs(d / kPi), 0.0, 1.0); }
+inline double repulsionGate(double d)
+{
+    return 1.0 - clip(std::fabs(d / kPi), 0.0, 1.0);
+}
+inline double offsetGate(double d)
+{
+    return clip(std::fabs(d / kPi), 0.0, 1.0);
+}
 
 } // namespace
 
 GAITLAB_LANE_KERNEL
-void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi,
-                      std::size_t begin, std::size_t end)
+void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi, std::size_t begin,
+                      std::size_t end)
 {
     constexpr int kM = PhaseLearnerBatch::kM;
     const std::size_t n = end - begin;
@@ -49,8 +55,8 @@ void stepPhaseWeights(LaneBuffer &lanes, const Settings &settings, double dphi,
             const double dFront = circularDifference(front[i] - frontTwin[i]);
             const double dHind = circularDifference(hind[i] - hindTwin[i]);
             const double dMiddle = circularDifference(middle[i] - middleTwin[i]);
-            const double frontRate = lambda * dFront * repulsionGate(dFront) -
-                                     dFrontMiddle * offsetGate(dFrontMiddle);
+            const double frontRate =
+                lambda * dFront * repulsionGate(dFront) - dFrontMiddle * offsetGate(dFrontMiddle);
             const double hindRate =
                 lambda * dHind * repulsionGate(dHind) - dHindMiddle * offsetGate(dHindMiddle);
             const double middleRate = lambda * dMiddle * repulsionGate(dMiddle);

@@ -10,7 +10,10 @@
 
 namespace gaitlab {
 
-const char *methodName(Method method) { return method == Method::Plm ? "plm" : "snm"; }
+const char *methodName(Method method)
+{
+    return method == Method::Plm ? "plm" : "snm";
+}
 
 std::optional<Method> parseMethod(const std::string &text)
 {
@@ -56,8 +59,8 @@ const std::vector<ParameterInfo> &parameterTable()
          "sharpness of the training signal"},
         {"sig_threshold", &Settings::sigThreshold, 0.0, 0.999, "PLM signal",
          "Eq. 45: ŝ = clip((s − 0.9)·10)", "level above which ŝ rises"},
-        {"sig_gain", &Settings::sigGain, 1.0, 1000.0, "PLM signal", "Eq. 45: ŝ = clip((s − 0.9)·10)",
-         "slope of ŝ"},
+        {"sig_gain", &Settings::sigGain, 1.0, 1000.0, "PLM signal",
+         "Eq. 45: ŝ = clip((s − 0.9)·10)", "slope of ŝ"},
         {"kappa", &Settings::kappa, 0.0, 1.0, "PLM phase learner", "Eq. 47: a := a − κ p(t⁻)",
          "learning rate of the phase speed a"},
         {"a0", &Settings::a0, -10.0, -1e-3, "PLM phase learner", "a at the first reset (E2)",
@@ -121,7 +124,8 @@ std::optional<double> parseNumber(const std::string &text)
     const auto [end, error] = std::from_chars(first, last, value);
     if (first == last || end != last)
         return std::nullopt;
-    if (error == std::errc::result_out_of_range) // 1e400: say it is out of range, not "not a number"
+    if (error ==
+        std::errc::result_out_of_range) // 1e400: say it is out of range, not "not a number"
         return text.find('-') == std::string::npos ? HUGE_VAL : -HUGE_VAL;
     if (error != std::errc())
         return std::nullopt;

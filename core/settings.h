@@ -6,7 +6,11 @@
 
 namespace gaitlab {
 
-enum class Method { Plm, Snm };
+enum class Method
+{
+    Plm,
+    Snm
+};
 
 const char *methodName(Method method);
 std::optional<Method> parseMethod(const std::string &text);

@@ -7,15 +7,16 @@
 
 namespace gaitlab {
 
-SpecialNorm::SpecialNorm() : m_axes(Eigen::Matrix4d::Identity()), m_metric(Eigen::Matrix4d::Identity())
-{
-}
+SpecialNorm::SpecialNorm()
+    : m_axes(Eigen::Matrix4d::Identity()), m_metric(Eigen::Matrix4d::Identity())
+{}
 
 SpecialNorm SpecialNorm::fromSamples(const std::vector<Vec4> &samples)
 {
     Eigen::Matrix<double, kCpgDim, Eigen::Dynamic> points(kCpgDim, samples.size());
     for (std::size_t j = 0; j < samples.size(); ++j)
-        points.col(static_cast<Eigen::Index>(j)) = Eigen::Map<const Eigen::Vector4d>(samples[j].data());
+        points.col(static_cast<Eigen::Index>(j)) =
+            Eigen::Map<const Eigen::Vector4d>(samples[j].data());
 
     SpecialNorm result;
     for (int k = 0; k < kCpgDim; ++k) {
@@ -50,8 +51,7 @@ SpecialNorm SpecialNorm::fromCpg(const Settings &settings)
 {
     const MatsuokaParameters cpg = MatsuokaParameters::from(settings);
     const auto settle = static_cast<long>(std::ceil(kSettleTime / settings.dt - 1e-9));
-    const long stride =
-        std::max(1L, std::lround(kSampleTime / (kSampleCount * settings.dt)));
+    const long stride = std::max(1L, std::lround(kSampleTime / (kSampleCount * settings.dt)));
     Vec4 y = kMatsuokaInitialState;
     for (long i = 0; i < settle; ++i)
         y = matsuokaStep(y, cpg, settings.dt);

@@ -44,8 +44,7 @@ void SpecialNormLearnerBatch::computeNext(std::size_t begin, std::size_t end)
         cur[k] = m_lanes.cur(kY + k) + begin;
         next[k] = m_lanes.next(kY + k) + begin;
     }
-    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings),
-                      m_settings.dt);
+    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
     stepWeights(begin, end);
 }
 

@@ -30,9 +30,8 @@ double distanceToSegment(Point2 p, Point2 a, Point2 b)
 
 std::vector<Point2> convexHull(std::vector<Point2> points)
 {
-    std::sort(points.begin(), points.end(), [](Point2 a, Point2 b) {
-        return a.x < b.x || (a.x == b.x && a.y < b.y);
-    });
+    std::sort(points.begin(), points.end(),
+              [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     points.erase(std::unique(points.begin(), points.end(),
                              [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }),
                  points.end());

@@ -13,8 +13,8 @@
 namespace gaitlab {
 
 GAITLAB_LANE_KERNEL
-void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time,
-                        std::size_t begin, std::size_t end)
+void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time, std::size_t begin,
+                        std::size_t end)
 {
     using B = PhaseLearnerBatch;
     const std::size_t n = end - begin;
@@ -59,8 +59,7 @@ void stepTrainingSignal(LaneBuffer &lanes, const Settings &settings, double time
     GAITLAB_LANE_LOOP
     for (std::size_t i = 0; i < n; ++i) {
         // w_sig and its vicinity (Eq. 39-43).
-        const double d0 = y0[i] - w0[i], d1 = y1[i] - w1[i], d2 = y2[i] - w2[i],
-                     d3 = y3[i] - w3[i];
+        const double d0 = y0[i] - w0[i], d1 = y1[i] - w1[i], d2 = y2[i] - w2[i], d3 = y3[i] - w3[i];
         const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
         const double pull = dt * eta * bump(distance / eps[i]);
         const double v0 = w0[i] + pull * d0, v1 = w1[i] + pull * d1, v2 = w2[i] + pull * d2,

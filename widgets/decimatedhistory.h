@@ -7,8 +7,7 @@
 // The whole run in bounded memory: keeps every stride-th sample; when the capacity is reached
 // every other sample is dropped and the stride doubles. A view of a(t) over ten million
 // iterations therefore holds at most capacity points.
-template <typename T>
-class DecimatedHistory
+template <typename T> class DecimatedHistory
 {
 public:
     explicit DecimatedHistory(std::size_t capacity = 2048) : m_capacity(capacity < 4 ? 4 : capacity)

@@ -68,7 +68,10 @@ double GaitDiagram::windowEnd() const
     return m_simulation ? std::max(m_simulation->world().time(), windowLength()) : windowLength();
 }
 
-double GaitDiagram::windowStart() const { return windowEnd() - windowLength(); }
+double GaitDiagram::windowStart() const
+{
+    return windowEnd() - windowLength();
+}
 
 double GaitDiagram::xForTime(double time) const
 {
@@ -95,7 +98,8 @@ void GaitDiagram::paintEvent(QPaintEvent *)
     painter.setFont(font());
 
     // Time grid: a line per robot second, a label wherever there is room for one.
-    const double labelWidth = painter.fontMetrics().horizontalAdvance(QStringLiteral("0000 s")) + 8.0;
+    const double labelWidth =
+        painter.fontMetrics().horizontalAdvance(QStringLiteral("0000 s")) + 8.0;
     double lastLabel = -1e9;
     for (double t = std::ceil(start); t <= end; t += 1.0) {
         const double x = xForTime(t);
@@ -103,8 +107,9 @@ void GaitDiagram::paintEvent(QPaintEvent *)
         painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
         if (x - lastLabel >= labelWidth && x + 0.5 * labelWidth <= width()) {
             painter.setPen(QColor(0x88, 0x88, 0x88));
-            painter.drawText(QRectF(x - 0.5 * labelWidth, plot.bottom() + 2, labelWidth, kBottom - 4),
-                             Qt::AlignCenter, QStringLiteral("%1 s").arg(t, 0, 'f', 0));
+            painter.drawText(
+                QRectF(x - 0.5 * labelWidth, plot.bottom() + 2, labelWidth, kBottom - 4),
+                Qt::AlignCenter, QStringLiteral("%1 s").arg(t, 0, 'f', 0));
             lastLabel = x;
         }
     }
@@ -117,7 +122,8 @@ void GaitDiagram::paintEvent(QPaintEvent *)
                          QStringLiteral("%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(leg)));
         // Stance: a thin baseline; swing: a bar.
         painter.setPen(QPen(QColor(0xd0, 0xd0, 0xd0), 1.0));
-        painter.drawLine(QPointF(plot.left(), row.center().y()), QPointF(plot.right(), row.center().y()));
+        painter.drawLine(QPointF(plot.left(), row.center().y()),
+                         QPointF(plot.right(), row.center().y()));
         const bool enabled = sim.world().legEnabled(leg);
         const QColor color = enabled ? LegPalette::color(leg) : QColor(0xc0, 0xc0, 0xc0);
         const auto &swings = sim.swings(leg);
@@ -130,8 +136,8 @@ void GaitDiagram::paintEvent(QPaintEvent *)
                 continue;
             const double x0 = xForTime(std::max(swing.start, start));
             const double x1 = std::max(x0 + 1.0, xForTime(std::min(to, end)));
-            painter.drawRect(QRectF(x0, row.top() + 0.18 * row.height(), x1 - x0,
-                                    0.64 * row.height()));
+            painter.drawRect(
+                QRectF(x0, row.top() + 0.18 * row.height(), x1 - x0, 0.64 * row.height()));
         }
     }
     painter.setPen(QPen(QColor(0xa0, 0xa0, 0xa0), 1.0));

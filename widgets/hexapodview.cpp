@@ -129,7 +129,10 @@ void HexapodView::setSimulation(Simulation *simulation)
     Simulation::bindView(this, previous, simulation, [this] { update(); });
 }
 
-double HexapodView::scale() const { return std::min(width(), height() - 40) / kViewMetres; }
+double HexapodView::scale() const
+{
+    return std::min(width(), height() - 40) / kViewMetres;
+}
 
 Point2 HexapodView::cameraCentre() const
 {
@@ -153,7 +156,10 @@ QPointF HexapodView::toView(Point2 world) const
     return {0.5 * width() - left * s, 0.5 * (height() - 18) + 18 - forwards * s};
 }
 
-double HexapodView::footRadius() const { return std::max(5.0, 0.014 * scale()); }
+double HexapodView::footRadius() const
+{
+    return std::max(5.0, 0.014 * scale());
+}
 
 void HexapodView::paintEvent(QPaintEvent *)
 {
@@ -213,13 +219,14 @@ void HexapodView::paintEvent(QPaintEvent *)
             .arg(report.headingDriftDeg, 0, 'f', 1);
     painter.setPen(margin < 0.0 ? QColor(0xb0, 0x20, 0x20) : QColor(0x44, 0x44, 0x44));
     const double lines = 3.0 * painter.fontMetrics().lineSpacing() + 4.0;
-    painter.drawText(QRectF(6, height() - lines, width() - 12, lines - 2), Qt::AlignLeft | Qt::AlignBottom,
-                     figures);
+    painter.drawText(QRectF(6, height() - lines, width() - 12, lines - 2),
+                     Qt::AlignLeft | Qt::AlignBottom, figures);
     if (!sim.walksNow()) {
         painter.setPen(QColor(0x99, 0x99, 0x99));
-        painter.drawText(QRectF(0, 20, width() - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
-                         sim.isWalking() ? tr("standing: walking is off above %1×")
-                                               .arg(Simulation::kMaxWalkingSpeed)
-                                         : tr("walking off"));
+        painter.drawText(
+            QRectF(0, 20, width() - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
+            sim.isWalking()
+                ? tr("standing: walking is off above %1×").arg(Simulation::kMaxWalkingSpeed)
+                : tr("walking off"));
     }
 }

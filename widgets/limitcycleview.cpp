@@ -20,16 +20,24 @@ using namespace gaitlab;
 namespace {
 
 constexpr int kMaxTrajectoryPoints = 1500;
-constexpr int kTrailSamples = 40;  // x Simulation::kTrailEvery iterations
-constexpr std::array<std::array<int, 2>, 6> kPairs{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+constexpr int kTrailSamples = 40; // x Simulation::kTrailEvery iterations
+constexpr std::array<std::array<int, 2>, 6> kPairs{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 const char *const kNames[] = {"u1", "u2", "v1", "v2"};
 
-double niceFloor(double x, double step) { return std::floor(x / step) * step; }
-double niceCeil(double x, double step) { return std::ceil(x / step) * step; }
+double niceFloor(double x, double step)
+{
+    return std::floor(x / step) * step;
+}
+double niceCeil(double x, double step)
+{
+    return std::ceil(x / step) * step;
+}
 
 } // namespace
 
-LimitCycleView::LimitCycleView(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Limit cycle")), parent)
+LimitCycleView::LimitCycleView(QWidget *parent)
+    : QChartView(ChartStyle::makeChart(tr("Limit cycle")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -206,9 +214,8 @@ void LimitCycleView::refresh()
     m_current->replace(QList<QPointF>{now});
 
     const auto &trails = sim.trails();
-    const std::size_t trailStart = trails.size() > std::size_t(kTrailSamples)
-                                       ? trails.size() - kTrailSamples
-                                       : 0;
+    const std::size_t trailStart =
+        trails.size() > std::size_t(kTrailSamples) ? trails.size() - kTrailSamples : 0;
     for (int leg = 0; leg < kLegCount; ++leg) {
         QList<QPointF> trail;
         trail.reserve(int(trails.size() - trailStart) + 1);
@@ -244,8 +251,9 @@ void LimitCycleView::refresh()
         m_axisX->setTitleText(QString::fromLatin1(kNames[kPairs[m_projection][0]]));
         m_axisY->setTitleText(QString::fromLatin1(kNames[kPairs[m_projection][1]]));
     }
-    chart()->setTitle(m_projection == Principal ? tr("Limit cycle, principal plane")
-                                                : tr("Limit cycle (%1)").arg(projectionName(m_projection)));
+    chart()->setTitle(m_projection == Principal
+                          ? tr("Limit cycle, principal plane")
+                          : tr("Limit cycle (%1)").arg(projectionName(m_projection)));
 }
 
 void LimitCycleView::showEvent(QShowEvent *event)

@@ -22,7 +22,17 @@ class LimitCycleView : public QChartView
     Q_OBJECT
 
 public:
-    enum Projection { U1U2, U1V1, U1V2, U2V1, U2V2, V1V2, Principal, ProjectionCount };
+    enum Projection
+    {
+        U1U2,
+        U1V1,
+        U1V2,
+        U2V1,
+        U2V2,
+        V1V2,
+        Principal,
+        ProjectionCount
+    };
     Q_ENUM(Projection)
 
     explicit LimitCycleView(QWidget *parent = nullptr);

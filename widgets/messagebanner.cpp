@@ -8,8 +8,9 @@
 MessageBanner::MessageBanner(QWidget *parent) : QFrame(parent)
 {
     setObjectName(QStringLiteral("messageBanner"));
-    setStyleSheet(QStringLiteral("#messageBanner { background: #fdecea; border: 1px solid #d6a0a0; "
-                                 "border-radius: 3px; } #messageBanner QLabel { color: #7a1f1f; }"));
+    setStyleSheet(
+        QStringLiteral("#messageBanner { background: #fdecea; border: 1px solid #d6a0a0; "
+                       "border-radius: 3px; } #messageBanner QLabel { color: #7a1f1f; }"));
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(10, 6, 6, 6);
     m_label = new QLabel(this);
@@ -36,4 +37,7 @@ void MessageBanner::showMessage(const QString &text, const QString &actionText)
     show();
 }
 
-QString MessageBanner::text() const { return m_label->text(); }
+QString MessageBanner::text() const
+{
+    return m_label->text();
+}

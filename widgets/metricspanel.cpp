@@ -39,7 +39,8 @@ MetricsPanel::MetricsPanel(QWidget *parent) : QWidget(parent)
     addRow(tr("CPG period T"), tr("Measured from upward crossings of u1 − u2"));
     addRow(tr("Learned period"), tr("PLM: −1/a once phase learning started; SNM: the CPG's"));
     addRow(tr("a vs −1/T"), tr("PLM phase speed a and its target −1/T (SPEC §6)"));
-    addRow(tr("Gait error"), tr("Max over legs of |g(phase − target)|, forward / mirrored (SPEC §7)"));
+    addRow(tr("Gait error"),
+           tr("Max over legs of |g(phase − target)|, forward / mirrored (SPEC §7)"));
     addRow(tr("Gait"), tr("correct: forward error < 0.35 rad; mirrored: only the reversed order"));
     addRow(tr("Min amplitude"), tr("Smallest pulse maximum over the legs"));
     addRow(tr("Walking speed"), tr("Distance of the centre of mass over robot time"));
@@ -103,7 +104,8 @@ void MetricsPanel::setSimulation(Simulation *simulation)
     m_simulation = simulation;
     if (simulation) {
         connect(simulation, &Simulation::stateAdvanced, this, [this] {
-            if (isVisible() && (!m_sinceRefresh.isValid() || m_sinceRefresh.elapsed() >= kRefreshMs))
+            if (isVisible() &&
+                (!m_sinceRefresh.isValid() || m_sinceRefresh.elapsed() >= kRefreshMs))
                 refresh();
         });
         connect(simulation, &Simulation::configurationChanged, this, &MetricsPanel::refresh);
@@ -133,8 +135,9 @@ void MetricsPanel::refresh()
     set(1, number(s.time, 2));
     set(2, sim.isRunning() ? tr("%1× of %2×").arg(sim.achievedSpeed(), 0, 'f', 1).arg(sim.speed())
                            : tr("paused (%1×)").arg(sim.speed()));
-    set(3, period > 0.0 ? tr("%1 (%2 it.)").arg(number(period, 4)).arg(period / sim.settings().dt, 0, 'f', 1)
-                        : tr("not yet measured"));
+    set(3, period > 0.0
+               ? tr("%1 (%2 it.)").arg(number(period, 4)).arg(period / sim.settings().dt, 0, 'f', 1)
+               : tr("not yet measured"));
     set(4, number(sim.learner().learnedPeriod(), 4));
     if (!plm)
         set(5, tr("PLM only"));
@@ -148,11 +151,13 @@ void MetricsPanel::refresh()
     }
     if (gait.valid) {
         set(6, tr("%1 / %2 rad").arg(number(gait.gaitError, 3), number(gait.mirroredError, 3)));
-        set(7, gait.correct    ? tr("correct")
-               : gait.mirrored ? tr("mirrored (reversed order)")
-                               : tr("not the target gait"),
-            gait.correct ? QStringLiteral("#237a23") : gait.mirrored ? QStringLiteral("#a06000")
-                                                                     : QStringLiteral("#a02020"));
+        set(7,
+            gait.correct    ? tr("correct")
+            : gait.mirrored ? tr("mirrored (reversed order)")
+                            : tr("not the target gait"),
+            gait.correct    ? QStringLiteral("#237a23")
+            : gait.mirrored ? QStringLiteral("#a06000")
+                            : QStringLiteral("#a02020"));
         set(8, number(gait.minimumAmplitude(), 3));
     } else {
         set(6, tr("–"));
@@ -162,15 +167,20 @@ void MetricsPanel::refresh()
     set(9, tr("%1 cm/s").arg(number(100.0 * report.speed, 2)));
     set(10, tr("%1 m").arg(number(report.forwardDistance, 3)));
     const double margin = world.stabilityMargin();
-    set(11, tr("%1 cm (min %2)").arg(number(100.0 * margin, 2), number(100.0 * report.minStabilityMargin, 2)),
+    set(11,
+        tr("%1 cm (min %2)")
+            .arg(number(100.0 * margin, 2), number(100.0 * report.minStabilityMargin, 2)),
         margin < 0.0 ? QStringLiteral("#a02020") : QString());
     set(12, tr("%1 %").arg(number(100.0 * report.unstableFraction, 1)));
     set(13, tr("%1°").arg(number(report.headingDriftDeg, 1)));
 
     for (int leg = 0; leg < kLegCount; ++leg) {
-        m_legs->item(leg, 1)->setText(gait.valid ? number(gait.phase[leg], 3) : QStringLiteral("–"));
+        m_legs->item(leg, 1)->setText(gait.valid ? number(gait.phase[leg], 3)
+                                                 : QStringLiteral("–"));
         m_legs->item(leg, 2)->setText(number(gait.target[leg], 3));
-        m_legs->item(leg, 3)->setText(gait.valid ? number(gait.error[leg], 3) : QStringLiteral("–"));
-        m_legs->item(leg, 4)->setText(gait.valid ? number(gait.amplitude[leg], 3) : QStringLiteral("–"));
+        m_legs->item(leg, 3)->setText(gait.valid ? number(gait.error[leg], 3)
+                                                 : QStringLiteral("–"));
+        m_legs->item(leg, 4)->setText(gait.valid ? number(gait.amplitude[leg], 3)
+                                                 : QStringLiteral("–"));
     }
 }

@@ -109,8 +109,8 @@ QWidget *ParameterPanel::buildLearnerGroup()
 
     grid->addWidget(new QLabel(tr("Seed"), group), 4, 0);
     m_seed = new QLineEdit(group);
-    m_seed->setValidator(new QRegularExpressionValidator(
-        QRegularExpression(QStringLiteral("[0-9]{1,20}")), m_seed));
+    m_seed->setValidator(
+        new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9]{1,20}")), m_seed));
     m_seed->setToolTip(tr("Seed of the initial weights; Enter resets the learner with it"));
     grid->addWidget(m_seed, 4, 1, 1, 2);
     auto *dice = new QPushButton(tr("New"), group);
@@ -123,7 +123,8 @@ QWidget *ParameterPanel::buildLearnerGroup()
     });
     connect(m_dphiSlider, &QSlider::valueChanged, this,
             [this](int value) { applyDphi(kPi * value / kDphiSteps); });
-    connect(m_dphiBox, &QDoubleSpinBox::valueChanged, this, [this](double value) { applyDphi(value); });
+    connect(m_dphiBox, &QDoubleSpinBox::valueChanged, this,
+            [this](double value) { applyDphi(value); });
     connect(m_seed, &QLineEdit::returnPressed, this, [this] {
         bool ok = false;
         const qulonglong seed = m_seed->text().toULongLong(&ok);
@@ -167,7 +168,8 @@ QWidget *ParameterPanel::buildRunGroup()
                             .arg(Simulation::kMaxSpeed));
     grid->addWidget(m_speed, 1, 1);
     m_speedLabel = new QLabel(group);
-    m_speedLabel->setMinimumWidth(QFontMetrics(font()).horizontalAdvance(QStringLiteral("10000×  ")));
+    m_speedLabel->setMinimumWidth(
+        QFontMetrics(font()).horizontalAdvance(QStringLiteral("10000×  ")));
     grid->addWidget(m_speedLabel, 1, 2);
 
     m_perturb = new QPushButton(tr("Perturb CPG"), group);
@@ -233,11 +235,11 @@ QWidget *ParameterPanel::buildParameterGroups()
         } else {
             m_groups[info.key] = qobject_cast<QGroupBox *>(form->parentWidget());
         }
-        const QString tip = tr("<b>%1</b> — %2<br>%3<br>allowed %4, default %5")
-                                .arg(QString::fromUtf8(info.key), QString::fromUtf8(info.description),
-                                     QString::fromUtf8(info.equation),
-                                     QString::fromStdString(formatRange(info)))
-                                .arg(defaults.*info.field);
+        const QString tip =
+            tr("<b>%1</b> — %2<br>%3<br>allowed %4, default %5")
+                .arg(QString::fromUtf8(info.key), QString::fromUtf8(info.description),
+                     QString::fromUtf8(info.equation), QString::fromStdString(formatRange(info)))
+                .arg(defaults.*info.field);
         auto *spin = new QDoubleSpinBox(container);
         spin->setObjectName(QString::fromUtf8(info.key));
         spin->setDecimals(decimalsFor(info));
@@ -250,7 +252,8 @@ QWidget *ParameterPanel::buildParameterGroups()
         spin->setAccelerated(true);
         auto *reset = new QToolButton(container);
         reset->setText(QStringLiteral("↺"));
-        reset->setToolTip(tr("Reset %1 to its default %2").arg(QString::fromUtf8(info.key))
+        reset->setToolTip(tr("Reset %1 to its default %2")
+                              .arg(QString::fromUtf8(info.key))
                               .arg(defaults.*info.field));
         reset->setAutoRaise(true);
         auto *row = new QHBoxLayout;
@@ -286,7 +289,10 @@ QDoubleSpinBox *ParameterPanel::parameterBox(const std::string &key) const
     return it == m_boxes.end() ? nullptr : it->second;
 }
 
-QString ParameterPanel::lastMessage() const { return m_message->isVisible() ? m_message->text() : QString(); }
+QString ParameterPanel::lastMessage() const
+{
+    return m_message->isVisible() ? m_message->text() : QString();
+}
 
 double ParameterPanel::speedForSlider(int position)
 {
@@ -301,8 +307,9 @@ double ParameterPanel::speedForSlider(int position)
 int ParameterPanel::sliderForSpeed(double speed)
 {
     const double lo = std::log10(Simulation::kMinSpeed), hi = std::log10(Simulation::kMaxSpeed);
-    return int(std::lround((std::log10(std::clamp(speed, Simulation::kMinSpeed, Simulation::kMaxSpeed)) - lo) /
-                           (hi - lo) * kSpeedSteps));
+    return int(std::lround(
+        (std::log10(std::clamp(speed, Simulation::kMinSpeed, Simulation::kMaxSpeed)) - lo) /
+        (hi - lo) * kSpeedSteps));
 }
 
 void ParameterPanel::setSimulation(Simulation *simulation)
@@ -312,7 +319,8 @@ void ParameterPanel::setSimulation(Simulation *simulation)
     m_simulation = simulation;
     if (!simulation)
         return;
-    connect(simulation, &Simulation::configurationChanged, this, &ParameterPanel::syncFromSimulation);
+    connect(simulation, &Simulation::configurationChanged, this,
+            &ParameterPanel::syncFromSimulation);
     connect(simulation, &Simulation::runningChanged, this, &ParameterPanel::syncRunning);
     connect(simulation, &Simulation::speedChanged, this, &ParameterPanel::syncSpeed);
     connect(simulation, &Simulation::walkingChanged, this, [this](bool on) {

@@ -19,7 +19,7 @@ constexpr double kLegendWidth = 150.0;
 constexpr double kTitleHeight = 22.0;
 constexpr double kSpacing = 2.0 * PhaseCircleView::kDotRadius + 2.0; // between stacked markers
 constexpr double kRing = PhaseCircleView::kDotRadius + 3.0;          // target ring radius
-constexpr double kLabelOffset = 2.0 * kSpacing + kRing + 14.0;      // angle labels
+constexpr double kLabelOffset = 2.0 * kSpacing + kRing + 14.0;       // angle labels
 constexpr double kOutside = kLabelOffset + 10.0;
 
 QPointF polar(QPointF centre, double radius, double angle)
@@ -68,7 +68,10 @@ QRectF PhaseCircleView::circleArea() const
     return area;
 }
 
-QPointF PhaseCircleView::circleCentre() const { return circleArea().center(); }
+QPointF PhaseCircleView::circleCentre() const
+{
+    return circleArea().center();
+}
 
 double PhaseCircleView::circleRadius() const
 {
@@ -190,11 +193,11 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
         painter.setBrush(LegPalette::color(leg));
         painter.drawEllipse(at + QPointF(5, 7), 4.5, 4.5);
         painter.setPen(QColor(0x33, 0x33, 0x33));
-        const QString error = gait.valid ? QStringLiteral("%1%2 rad")
-                                               .arg(gait.error[leg] >= 0 ? QStringLiteral("+")
-                                                                         : QString())
-                                               .arg(gait.error[leg], 0, 'f', 3)
-                                         : QStringLiteral("–");
+        const QString error = gait.valid
+                                  ? QStringLiteral("%1%2 rad")
+                                        .arg(gait.error[leg] >= 0 ? QStringLiteral("+") : QString())
+                                        .arg(gait.error[leg], 0, 'f', 3)
+                                  : QStringLiteral("–");
         painter.drawText(QRectF(at.x() + 14, at.y(), kLegendWidth - 18, line),
                          Qt::AlignLeft | Qt::AlignVCenter,
                          QStringLiteral("%1  %2").arg(LegPalette::shortLabel(leg), error));
@@ -204,9 +207,9 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
         const QString verdict = gait.correct    ? tr("correct")
                                 : gait.mirrored ? tr("mirrored")
                                                 : tr("not yet");
-        painter.setPen(gait.correct ? QColor(0x2c, 0xa0, 0x2c)
-                                    : gait.mirrored ? QColor(0xcc, 0x88, 0x00)
-                                                    : QColor(0xa0, 0x30, 0x30));
+        painter.setPen(gait.correct    ? QColor(0x2c, 0xa0, 0x2c)
+                       : gait.mirrored ? QColor(0xcc, 0x88, 0x00)
+                                       : QColor(0xa0, 0x30, 0x30));
         painter.drawText(QRectF(summary.x(), summary.y(), kLegendWidth - 8, line),
                          Qt::AlignLeft | Qt::AlignVCenter,
                          tr("max %1 rad, %2").arg(gait.gaitError, 0, 'f', 3).arg(verdict));

@@ -13,7 +13,8 @@ using namespace gaitlab;
 
 const QColor PhaseSpeedChart::kSpeedColor(0x17, 0xbe, 0xcf);
 
-PhaseSpeedChart::PhaseSpeedChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Phase speed a(t) and −1/T")), parent)
+PhaseSpeedChart::PhaseSpeedChart(QWidget *parent)
+    : QChartView(ChartStyle::makeChart(tr("Phase speed a(t) and −1/T")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -78,7 +79,9 @@ void PhaseSpeedChart::refresh()
     if (!plm)
         title = tr("−1/T of the CPG (a(t) is PLM only)");
     else if (period > 0.0 && state.started)
-        title = tr("Phase speed a = %1 vs −1/T = %2").arg(state.a, 0, 'f', 4).arg(-1.0 / period, 0, 'f', 4);
+        title = tr("Phase speed a = %1 vs −1/T = %2")
+                    .arg(state.a, 0, 'f', 4)
+                    .arg(-1.0 / period, 0, 'f', 4);
     chart()->setTitle(title);
 }
 

@@ -54,7 +54,8 @@ QList<QPointF> decimate(const RingBuffer<LearnerState> &trace, std::size_t first
 
 } // namespace
 
-PulseChart::PulseChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
+PulseChart::PulseChart(QWidget *parent)
+    : QChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -124,12 +125,13 @@ void PulseChart::refresh()
     const bool plm = sim.method() == Method::Plm;
     m_signal->setVisible(plm);
     m_phase->setVisible(plm);
-    for (QAbstractSeries *series : {static_cast<QAbstractSeries *>(m_signal),
-                                    static_cast<QAbstractSeries *>(m_phase)})
+    for (QAbstractSeries *series :
+         {static_cast<QAbstractSeries *>(m_signal), static_cast<QAbstractSeries *>(m_phase)})
         for (QLegendMarker *marker : chart()->legend()->markers(series))
             marker->setVisible(plm);
     if (plm) {
-        m_signal->replace(decimate(trace, lo, maxPoints, [](const LearnerState &s) { return s.sHat; }));
+        m_signal->replace(
+            decimate(trace, lo, maxPoints, [](const LearnerState &s) { return s.sHat; }));
         m_phase->replace(decimate(trace, lo, maxPoints, [](const LearnerState &s) { return s.p; }));
     }
     m_axisX->setRange(std::max(0.0, from), std::max(m_window, now));

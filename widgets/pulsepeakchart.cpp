@@ -11,7 +11,8 @@
 
 using namespace gaitlab;
 
-PulsePeakChart::PulsePeakChart(QWidget *parent) : QChartView(ChartStyle::makeChart(tr("Pulse peak per cycle")), parent)
+PulsePeakChart::PulsePeakChart(QWidget *parent)
+    : QChartView(ChartStyle::makeChart(tr("Pulse peak per cycle")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);

@@ -5,8 +5,7 @@
 
 // A fixed-capacity history: push() overwrites the oldest element once full, so memory stays
 // flat however long the learner runs. Index 0 is the oldest element kept.
-template <typename T>
-class RingBuffer
+template <typename T> class RingBuffer
 {
 public:
     explicit RingBuffer(std::size_t capacity = 1) : m_data(capacity > 0 ? capacity : 1) {}

@@ -17,13 +17,18 @@ QString divergenceAdvice(const std::string &quantity, const Settings &s)
     if (quantity == "m_i")
         return QStringLiteral("lower %1 or mu (now %2)").arg(dt).arg(s.mu);
     if (quantity == "w_i" || quantity == "eps_i")
-        return QStringLiteral("lower %1, eta0 (now %2) or rho (now %3)").arg(dt).arg(s.eta0).arg(s.rho);
+        return QStringLiteral("lower %1, eta0 (now %2) or rho (now %3)")
+            .arg(dt)
+            .arg(s.eta0)
+            .arg(s.rho);
     if (quantity == "w_sig" || quantity == "eps_sig")
         return QStringLiteral("lower %1 or eta0 (now %2)").arg(dt).arg(s.eta0);
     if (quantity == "p" || quantity == "a" || quantity == "s" || quantity == "phase learner")
         return QStringLiteral("lower %1 or kappa (now %2)").arg(dt).arg(s.kappa);
     return QStringLiteral("lower %1, or raise tau (now %2) and gamma (now %3)")
-        .arg(dt).arg(s.tau).arg(s.gamma);
+        .arg(dt)
+        .arg(s.tau)
+        .arg(s.gamma);
 }
 
 } // namespace
@@ -117,7 +122,10 @@ QString Simulation::configure(Method method, double dphi, std::uint64_t seed,
     return {};
 }
 
-void Simulation::reset() { reset(m_learner->seed()); }
+void Simulation::reset()
+{
+    reset(m_learner->seed());
+}
 
 void Simulation::reset(std::uint64_t seed)
 {

@@ -1,8 +1,8 @@
 #pragma once
 
 #include <array>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -57,7 +57,7 @@ class Simulation : public QObject
     Q_OBJECT
 
 public:
-    static constexpr int kIterationsPerSecond = 100;   // 1x real time (SPEC §8)
+    static constexpr int kIterationsPerSecond = 100; // 1x real time (SPEC §8)
 
     // Moves a view from the simulation it showed to another (either may be null): redraw runs
     // after each frame the simulation advanced while the view is visible, so hidden views cost
@@ -66,8 +66,8 @@ public:
                          const std::function<void()> &redraw);
     static constexpr double kMinSpeed = 0.1;
     static constexpr double kMaxSpeed = 10000.0;
-    static constexpr int kFrameIntervalMs = 16;        // display rate, ~60 Hz
-    static constexpr int kFrameBudgetMs = 12;          // learning time per frame
+    static constexpr int kFrameIntervalMs = 16; // display rate, ~60 Hz
+    static constexpr int kFrameBudgetMs = 12;   // learning time per frame
     static constexpr std::size_t kTraceCapacity = 8192;
     static constexpr std::size_t kTrailCapacity = 120;
     static constexpr int kTrailEvery = 10;

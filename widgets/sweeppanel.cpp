@@ -83,14 +83,22 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     m_success->setName(tr("success rate (correct / seeds)"));
     m_success->setPen(ChartStyle::pen(QColor(0x1f, 0x77, 0xb4), 2.0));
     m_success->setPointsVisible(true);
+    // SNM often learns the reversed order (thesis §5.2): a stable gait, but not the one asked for.
+    m_mirrored = new QLineSeries;
+    m_mirrored->setName(tr("mirrored rate"));
+    m_mirrored->setPen(ChartStyle::pen(QColor(0x7f, 0x7f, 0x7f), 1.5, Qt::DotLine));
+    m_mirrored->setPointsVisible(true);
     m_convergence = new QLineSeries;
     m_convergence->setName(tr("median convergence iteration (converged seeds)"));
     m_convergence->setPen(ChartStyle::pen(QColor(0xd6, 0x27, 0x28), 2.0, Qt::DashLine));
     m_convergence->setPointsVisible(true);
     chart->addSeries(m_success);
+    chart->addSeries(m_mirrored);
     chart->addSeries(m_convergence);
     m_success->attachAxis(m_axisDphi);
     m_success->attachAxis(m_axisRate);
+    m_mirrored->attachAxis(m_axisDphi);
+    m_mirrored->attachAxis(m_axisRate);
     m_convergence->attachAxis(m_axisDphi);
     m_convergence->attachAxis(m_axisIteration);
     m_chartView = new QChartView(chart);
@@ -272,11 +280,12 @@ void SweepPanel::onFinished(std::vector<SweepRow> rows, bool cancelled, double s
 
 void SweepPanel::plot()
 {
-    QList<QPointF> rate, convergence;
+    QList<QPointF> rate, mirrored, convergence;
     double lo = kPi, hi = 0.0;
     std::int64_t latest = 0;
     for (const SweepSummary &s : m_summaries) {
         rate.append(QPointF(s.dphi, s.successRate));
+        mirrored.append(QPointF(s.dphi, s.seeds > 0 ? double(s.mirrored) / s.seeds : 0.0));
         // Offsets where no seed converged have no convergence point.
         if (s.medianConvergedIteration >= 0) {
             convergence.append(QPointF(s.dphi, static_cast<double>(s.medianConvergedIteration)));
@@ -286,6 +295,7 @@ void SweepPanel::plot()
         hi = std::max(hi, s.dphi);
     }
     m_success->replace(rate);
+    m_mirrored->replace(mirrored);
     m_convergence->replace(convergence);
     const double margin = hi > lo ? 0.02 * (hi - lo) : 0.05;
     m_axisDphi->setRange(std::max(0.0, lo - margin), hi + margin);

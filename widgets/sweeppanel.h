@@ -41,6 +41,7 @@ public:
 
     QChartView *chartView() const { return m_chartView; }
     QLineSeries *successSeries() const { return m_success; }
+    QLineSeries *mirroredSeries() const { return m_mirrored; }
     QLineSeries *convergenceSeries() const { return m_convergence; }
     QProgressBar *progressBar() const { return m_progress; }
     QPushButton *runButton() const { return m_run; }
@@ -84,6 +85,7 @@ private:
     QValueAxis *m_axisRate = nullptr;
     QValueAxis *m_axisIteration = nullptr;
     QLineSeries *m_success = nullptr;
+    QLineSeries *m_mirrored = nullptr;
     QLineSeries *m_convergence = nullptr;
 
     gaitlab::SweepSpec m_base; // settings and anything the controls do not show

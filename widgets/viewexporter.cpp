@@ -40,8 +40,7 @@ private:
 
 ViewExporter::ViewExporter(QWidget *view, const QString &baseName)
     : QObject(view), m_view(view), m_baseName(baseName)
-{
-}
+{}
 
 ViewExporter *ViewExporter::attach(QWidget *view, const QString &baseName)
 {
@@ -158,12 +157,13 @@ void ViewExporter::exportPngInteractively(QWidget *view, const QString &baseName
     bool ok = false;
     const QString choice = QInputDialog::getItem(
         parent, tr("Export PNG"),
-        tr("Scale (the view is %1 × %2 pixels):").arg(view->width()).arg(view->height()), scales,
-        1, false, &ok);
+        tr("Scale (the view is %1 × %2 pixels):").arg(view->width()).arg(view->height()), scales, 1,
+        false, &ok);
     if (!ok)
         return;
     const double scale = scales.indexOf(choice) + 1.0;
-    const QString fileName = QString(baseName).replace(QLatin1Char(' '), QLatin1Char('-')).toLower();
+    const QString fileName =
+        QString(baseName).replace(QLatin1Char(' '), QLatin1Char('-')).toLower();
     const QString path = QFileDialog::getSaveFileName(
         parent, tr("Export %1 as PNG").arg(baseName),
         QDir::home().filePath(fileName + QStringLiteral(".png")), tr("PNG images (*.png)"));
@@ -171,13 +171,15 @@ void ViewExporter::exportPngInteractively(QWidget *view, const QString &baseName
         return;
     QString error;
     if (!savePng(view, path, scale, &error))
-        QMessageBox::warning(parent, tr("Export PNG"),
-                             tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
+        QMessageBox::warning(
+            parent, tr("Export PNG"),
+            tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
 }
 
 void ViewExporter::exportSvgInteractively(QWidget *view, const QString &baseName, QWidget *parent)
 {
-    const QString fileName = QString(baseName).replace(QLatin1Char(' '), QLatin1Char('-')).toLower();
+    const QString fileName =
+        QString(baseName).replace(QLatin1Char(' '), QLatin1Char('-')).toLower();
     const QString path = QFileDialog::getSaveFileName(
         parent, tr("Export %1 as SVG").arg(baseName),
         QDir::home().filePath(fileName + QStringLiteral(".svg")), tr("SVG images (*.svg)"));
@@ -185,6 +187,7 @@ void ViewExporter::exportSvgInteractively(QWidget *view, const QString &baseName
         return;
     QString error;
     if (!saveSvg(view, path, &error))
-        QMessageBox::warning(parent, tr("Export SVG"),
-                             tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
+        QMessageBox::warning(
+            parent, tr("Export SVG"),
+            tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
 }

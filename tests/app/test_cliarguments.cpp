@@ -6,7 +6,10 @@
 
 namespace {
 
-CliParseResult parse(const QString &line) { return parseCliArguments(line.split(' ', Qt::SkipEmptyParts)); }
+CliParseResult parse(const QString &line)
+{
+    return parseCliArguments(line.split(' ', Qt::SkipEmptyParts));
+}
 
 } // namespace
 
@@ -40,11 +43,13 @@ struct BadLine
     const char *mentions; // the message must name what is wrong
 };
 
-void PrintTo(const BadLine &bad, std::ostream *out) { *out << '"' << bad.line << '"'; }
+void PrintTo(const BadLine &bad, std::ostream *out)
+{
+    *out << '"' << bad.line << '"';
+}
 
 class CliArgumentsRefused : public ::testing::TestWithParam<BadLine>
-{
-};
+{};
 
 TEST_P(CliArgumentsRefused, WithAMessageNamingTheProblem)
 {
@@ -57,24 +62,20 @@ TEST_P(CliArgumentsRefused, WithAMessageNamingTheProblem)
 
 INSTANTIATE_TEST_SUITE_P(
     Table, CliArgumentsRefused,
-    ::testing::Values(BadLine{"", "no command"}, BadLine{"fly", "unknown command"},
-                      BadLine{"learn --method xyz", "unknown method"},
-                      BadLine{"learn --dphi 4", "(0, pi]"}, BadLine{"learn --dphi 0", "(0, pi]"},
-                      BadLine{"learn --dphi -1", "(0, pi]"}, BadLine{"learn --dphi nan", "(0, pi]"},
-                      BadLine{"learn --dphi inf", "(0, pi]"},
-                      BadLine{"learn --dphi banana", "--dphi"},
-                      BadLine{"learn --iterations -5", "--iterations"},
-                      BadLine{"learn --iterations 1e3", "--iterations"},
-                      BadLine{"learn --seed -1", "--seed"},
-                      BadLine{"learn --set nosuch=1", "unknown key 'nosuch'"},
-                      BadLine{"learn --set mu", "KEY=VALUE"},
-                      BadLine{"learn --set mu=abc", "not a number"},
-                      BadLine{"learn --set mu=1000", "mu"}, BadLine{"learn --set dt=nan", "dt"},
-                      BadLine{"learn --set dt=0", "dt"}, BadLine{"learn --every 0", "--every"},
-                      BadLine{"bench --cpgs 0", "--cpgs"}, BadLine{"learn --bogus", "bogus"},
-                      BadLine{"learn extra", "unexpected"},
-                      BadLine{"walk --seconds -1", "--seconds"},
-                      BadLine{"walk --disable-leg 7", "--disable-leg"},
-                      BadLine{"sweep --dphi 1:2", "FROM:TO:STEP"},
-                      BadLine{"sweep --dphi 2:1:0.1", "TO"},
-                      BadLine{"sweep --dphi 1:2:0", "STEP"}, BadLine{"sweep --dphi 1:2:0.1 --seeds 5:1", "--seeds"}));
+    ::testing::Values(
+        BadLine{"", "no command"}, BadLine{"fly", "unknown command"},
+        BadLine{"learn --method xyz", "unknown method"}, BadLine{"learn --dphi 4", "(0, pi]"},
+        BadLine{"learn --dphi 0", "(0, pi]"}, BadLine{"learn --dphi -1", "(0, pi]"},
+        BadLine{"learn --dphi nan", "(0, pi]"}, BadLine{"learn --dphi inf", "(0, pi]"},
+        BadLine{"learn --dphi banana", "--dphi"}, BadLine{"learn --iterations -5", "--iterations"},
+        BadLine{"learn --iterations 1e3", "--iterations"}, BadLine{"learn --seed -1", "--seed"},
+        BadLine{"learn --set nosuch=1", "unknown key 'nosuch'"},
+        BadLine{"learn --set mu", "KEY=VALUE"}, BadLine{"learn --set mu=abc", "not a number"},
+        BadLine{"learn --set mu=1000", "mu"}, BadLine{"learn --set dt=nan", "dt"},
+        BadLine{"learn --set dt=0", "dt"}, BadLine{"learn --every 0", "--every"},
+        BadLine{"bench --cpgs 0", "--cpgs"}, BadLine{"learn --bogus", "bogus"},
+        BadLine{"learn extra", "unexpected"}, BadLine{"walk --seconds -1", "--seconds"},
+        BadLine{"walk --disable-leg 7", "--disable-leg"},
+        BadLine{"sweep --dphi 1:2", "FROM:TO:STEP"}, BadLine{"sweep --dphi 2:1:0.1", "TO"},
+        BadLine{"sweep --dphi 1:2:0", "STEP"},
+        BadLine{"sweep --dphi 1:2:0.1 --seeds 5:1", "--seeds"}));

@@ -11,8 +11,7 @@ struct CircularCase
 };
 
 class CircularDifferenceTest : public ::testing::TestWithParam<CircularCase>
-{
-};
+{};
 
 TEST_P(CircularDifferenceTest, SignedDifferenceInMinusPiPi)
 {
@@ -25,8 +24,9 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CircularDifferenceTest,
     ::testing::Values(CircularCase{1.5 * kPi, -0.5 * kPi}, CircularCase{-1.5 * kPi, 0.5 * kPi},
                       CircularCase{0.0, 0.0}, CircularCase{0.25 * kPi, 0.25 * kPi},
-                      CircularCase{-0.25 * kPi, -0.25 * kPi}, CircularCase{kPi, kPi}, CircularCase{-kPi, kPi},
-                      CircularCase{1.9 * kPi, -0.1 * kPi}, CircularCase{-1.9 * kPi, 0.1 * kPi},
+                      CircularCase{-0.25 * kPi, -0.25 * kPi}, CircularCase{kPi, kPi},
+                      CircularCase{-kPi, kPi}, CircularCase{1.9 * kPi, -0.1 * kPi},
+                      CircularCase{-1.9 * kPi, 0.1 * kPi},
                       CircularCase{1.0001 * kPi, -0.9999 * kPi}));
 
 TEST(CircularDifference, StaysInHalfOpenInterval)
@@ -49,8 +49,7 @@ struct ChordCase
 };
 
 class ChordDistanceTest : public ::testing::TestWithParam<ChordCase>
-{
-};
+{};
 
 TEST_P(ChordDistanceTest, ChordOfTheUnitCircle)
 {

@@ -35,7 +35,8 @@ Cycle settledCycle(const Settings &settings)
 }
 
 // Weights on the cycle at the given phases (relative to leg 4, which sits at offset 40).
-std::array<Vec4, kLegCount> weightsAt(const Cycle &cycle, const std::array<double, kLegCount> &phase)
+std::array<Vec4, kLegCount> weightsAt(const Cycle &cycle,
+                                      const std::array<double, kLegCount> &phase)
 {
     const int n = static_cast<int>(cycle.states.size());
     std::array<Vec4, kLegCount> w;
@@ -49,8 +50,7 @@ std::array<Vec4, kLegCount> weightsAt(const Cycle &cycle, const std::array<doubl
 } // namespace
 
 class GaitReadoutTest : public ::testing::TestWithParam<double>
-{
-};
+{};
 
 TEST_P(GaitReadoutTest, WeightsAtTheTargetPhasesReadAsCorrect)
 {
@@ -72,8 +72,7 @@ TEST_P(GaitReadoutTest, WeightsAtTheTargetPhasesReadAsCorrect)
 
 // The tripod is its own mirror image, so it is not among these offsets.
 class MirroredReadoutTest : public ::testing::TestWithParam<double>
-{
-};
+{};
 
 TEST_P(MirroredReadoutTest, ReversedOrderReadsAsMirrored)
 {
@@ -109,10 +108,10 @@ TEST(GaitReadout, TargetsFollowTable5)
 {
     const double dphi = 2.0 * kPi / 3.0;
     const auto phi = targetPhases(dphi);
-    EXPECT_NEAR(phi[3], 0.0, 1e-12);                      // 4 hind right
-    EXPECT_NEAR(phi[5], dphi, 1e-12);                     // 6 middle right
-    EXPECT_NEAR(phi[1], 2.0 * dphi, 1e-12);               // 2 front right
-    EXPECT_NEAR(phi[2], kPi, 1e-12);                      // 3 hind left
-    EXPECT_NEAR(phi[4], wrapTwoPi(dphi + kPi), 1e-12);    // 5 middle left
+    EXPECT_NEAR(phi[3], 0.0, 1e-12);                       // 4 hind right
+    EXPECT_NEAR(phi[5], dphi, 1e-12);                      // 6 middle right
+    EXPECT_NEAR(phi[1], 2.0 * dphi, 1e-12);                // 2 front right
+    EXPECT_NEAR(phi[2], kPi, 1e-12);                       // 3 hind left
+    EXPECT_NEAR(phi[4], wrapTwoPi(dphi + kPi), 1e-12);     // 5 middle left
     EXPECT_NEAR(phi[0], wrapTwoPi(2 * dphi + kPi), 1e-12); // 1 front left
 }

@@ -24,7 +24,7 @@ constexpr int kSettleIterations = 700; // one period watching, then one full cyc
 struct Walked
 {
     HexapodReport report;
-    std::vector<int> swinging;                  // legs in swing after each iteration
+    std::vector<int> swinging;                       // legs in swing after each iteration
     std::vector<std::array<bool, kLegCount>> stance; // footfall diagram
     std::vector<double> margin;
     std::vector<Point2> trunk;
@@ -89,7 +89,7 @@ TEST(HexapodWorld, StandsStillWithoutAGaitAndStartsStable)
 {
     HexapodWorld world;
     EXPECT_TRUE(world.staticallyStable());
-    EXPECT_EQ(world.supportPolygon().size(), 4u); // middle feet lie on the edges
+    EXPECT_EQ(world.supportPolygon().size(), 4u);     // middle feet lie on the edges
     EXPECT_NEAR(world.stabilityMargin(), 0.08, 1e-6); // centre to the front/hind foot line
     for (int k = 0; k < 500; ++k)
         world.step(0.01, GaitCommand{});
@@ -110,9 +110,9 @@ TEST(HexapodWorld, LearnedAndIdealGaitsWalkForwardsStraight)
             EXPECT_TRUE(w.finite);
             // The trunk is pushed, not teleported: no jump bigger than 5 mm per 10 ms.
             for (std::size_t k = 1; k < w.trunk.size(); ++k)
-                ASSERT_LT(std::hypot(w.trunk[k].x - w.trunk[k - 1].x,
-                                     w.trunk[k].y - w.trunk[k - 1].y),
-                          0.005);
+                ASSERT_LT(
+                    std::hypot(w.trunk[k].x - w.trunk[k - 1].x, w.trunk[k].y - w.trunk[k - 1].y),
+                    0.005);
             for (int leg = 0; leg < kLegCount; ++leg)
                 EXPECT_GE(w.report.steps[leg], 11) << leg; // about 30 s / 2.2 s per cycle
         }
@@ -308,8 +308,8 @@ TEST(HexapodWorld, SameSeedSameTrajectoryBitForBit)
     EXPECT_EQ(std::memcmp(a.trunk.data(), b.trunk.data(), a.trunk.size() * sizeof(Point2)), 0);
     EXPECT_EQ(a.stance, b.stance);
     EXPECT_EQ(std::memcmp(&a.report.distance, &b.report.distance, sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&a.report.minStabilityMargin, &b.report.minStabilityMargin,
-                          sizeof(double)), 0);
+    EXPECT_EQ(
+        std::memcmp(&a.report.minStabilityMargin, &b.report.minStabilityMargin, sizeof(double)), 0);
     const Walked other = walk(kTransition, false, config, 6, 1500);
     EXPECT_NE(std::memcmp(a.trunk.data(), other.trunk.data(), a.trunk.size() * sizeof(Point2)), 0);
 }

@@ -52,8 +52,7 @@ PulseRun drive(double periodIterations, int iterations)
 } // namespace
 
 class PhaseEstimatorTest : public ::testing::TestWithParam<double>
-{
-};
+{};
 
 TEST_P(PhaseEstimatorTest, OneResetPerPulseAndConvergesToMinusOneOverT)
 {
@@ -76,7 +75,8 @@ TEST_P(PhaseEstimatorTest, OneResetPerPulseAndConvergesToMinusOneOverT)
     EXPECT_GT(std::fabs(run.pBeforeReset.front()), 0.05); // it did have to learn
 }
 
-INSTANTIATE_TEST_SUITE_P(Periods, PhaseEstimatorTest, ::testing::Values(200.0, 221.6, 300.0, 150.5));
+INSTANTIATE_TEST_SUITE_P(Periods, PhaseEstimatorTest,
+                         ::testing::Values(200.0, 221.6, 300.0, 150.5));
 
 TEST(PhaseEstimator, FirstResetOnlyStartsWithA0)
 {

@@ -31,8 +31,7 @@ struct Gait
 } // namespace
 
 class PhaseLearnerGaits : public ::testing::TestWithParam<Gait>
-{
-};
+{};
 
 // Table 5 for every seed: the legs fire in the order of the gait, with full pulses, m_i at
 // their targets by iteration 2000, and a at -1/T by 20000.

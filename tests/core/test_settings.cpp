@@ -43,8 +43,7 @@ TEST(Settings, EveryFieldHasARangeContainingItsDefault)
         EXPECT_EQ(findParameter(info.key), &info);
     }
     for (const char *key : {"dt", "mu", "kappa", "a0", "psi", "sigma", "rho", "eps0", "eta0",
-                            "tau_eta", "eps_out", "tau", "gamma", "alpha", "beta",
-                            "contralateral"})
+                            "tau_eta", "eps_out", "tau", "gamma", "alpha", "beta", "contralateral"})
         EXPECT_NE(findParameter(key), nullptr) << key;
     EXPECT_EQ(findParameter("nonsense"), nullptr);
 }
@@ -52,9 +51,10 @@ TEST(Settings, EveryFieldHasARangeContainingItsDefault)
 TEST(Settings, RefusesNonFiniteAndOutOfRangeNamingTheFieldAndRange)
 {
     for (const ParameterInfo &info : parameterTable()) {
-        for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
-                           -std::numeric_limits<double>::infinity(), info.max + 1.0 + std::fabs(info.max),
-                           info.min - 1.0 - std::fabs(info.min)}) {
+        for (double bad :
+             {std::nan(""), std::numeric_limits<double>::infinity(),
+              -std::numeric_limits<double>::infinity(), info.max + 1.0 + std::fabs(info.max),
+              info.min - 1.0 - std::fabs(info.min)}) {
             Settings s;
             s.*info.field = bad;
             const auto error = validate(s);

@@ -14,8 +14,8 @@ std::vector<Vec4> ellipse(const Vec4 &centre, double a, double b, int count)
     std::vector<Vec4> points;
     for (int i = 0; i < count; ++i) {
         const double t = kTwoPi * i / count;
-        points.push_back({centre[0] + a * std::cos(t), centre[1] + b * std::sin(t), centre[2],
-                          centre[3]});
+        points.push_back(
+            {centre[0] + a * std::cos(t), centre[1] + b * std::sin(t), centre[2], centre[3]});
     }
     return points;
 }

@@ -14,8 +14,7 @@ struct VicinityCase
 };
 
 class VicinityRateTest : public ::testing::TestWithParam<VicinityCase>
-{
-};
+{};
 
 TEST_P(VicinityRateTest, Equations25And26)
 {
@@ -26,16 +25,13 @@ TEST_P(VicinityRateTest, Equations25And26)
 
 // c = 8 (clip(n/eps) - 1/2)^3; shrinking sigma c below half the radius, growing rho eps^2 c
 // above it (Eq. 26 uses the weight's own eps_i squared).
-INSTANTIATE_TEST_SUITE_P(Table, VicinityRateTest,
-                         ::testing::Values(VicinityCase{0.0, 0.5, -10.0},
-                                           VicinityCase{0.125, 0.5, -1.25},
-                                           VicinityCase{0.25, 0.5, 0.0},
-                                           VicinityCase{0.375, 0.5, 0.0078125},
-                                           VicinityCase{0.5, 0.5, 0.0625},
-                                           VicinityCase{2.0, 0.5, 0.0625},
-                                           VicinityCase{0.0, 0.1, -10.0},
-                                           VicinityCase{1.0, 0.2, 0.010000000000000002},
-                                           VicinityCase{0.3, 2.0, -3.4299999999999993}));
+INSTANTIATE_TEST_SUITE_P(
+    Table, VicinityRateTest,
+    ::testing::Values(VicinityCase{0.0, 0.5, -10.0}, VicinityCase{0.125, 0.5, -1.25},
+                      VicinityCase{0.25, 0.5, 0.0}, VicinityCase{0.375, 0.5, 0.0078125},
+                      VicinityCase{0.5, 0.5, 0.0625}, VicinityCase{2.0, 0.5, 0.0625},
+                      VicinityCase{0.0, 0.1, -10.0}, VicinityCase{1.0, 0.2, 0.010000000000000002},
+                      VicinityCase{0.3, 2.0, -3.4299999999999993}));
 
 TEST(Vicinity, GrowthScalesWithTheSquareOfTheRadius)
 {

@@ -25,11 +25,11 @@ target_link_libraries(tst_mainwindow PRIVATE gaitlab_window)
 set_target_properties(tst_mainwindow PROPERTIES AUTORCC ON)
 
 # Session files, presets and autosave (issues 4 and 6).
-foreach(test test_sessionfile test_autosave)
+foreach(test tst_sessionfile tst_autosave)
     add_executable(${test} ${test}.cpp)
     target_link_libraries(${test} PRIVATE gaitlab_widgets Qt6::Test)
     add_test(NAME ${test} COMMAND ${test})
     set_tests_properties(${test} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen LABELS widgets)
 endforeach()
-target_compile_definitions(test_sessionfile PRIVATE
+target_compile_definitions(tst_sessionfile PRIVATE
     GAITLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")

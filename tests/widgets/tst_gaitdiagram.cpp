@@ -44,7 +44,8 @@ void TestGaitDiagram::swingsAreBarsStanceIsBlank()
         int probed = 0;
         for (std::size_t i = 0; i < swings.size(); ++i) {
             const SwingInterval &swing = swings.at(i);
-            if (swing.end < 0.0 || swing.start < start || swing.end > end || swing.end - swing.start < 0.05)
+            if (swing.end < 0.0 || swing.start < start || swing.end > end ||
+                swing.end - swing.start < 0.05)
                 continue;
             const double middle = 0.5 * (swing.start + swing.end);
             const QPointF at(diagram.xForTime(middle), diagram.rowRect(leg).center().y());
@@ -55,12 +56,17 @@ void TestGaitDiagram::swingsAreBarsStanceIsBlank()
             const double after = swing.end + 0.05;
             const bool nextSwing = i + 1 < swings.size() && swings.at(i + 1).start <= after;
             if (!nextSwing && after < end) {
-                const QPointF blank(diagram.xForTime(after), diagram.rowRect(leg).top() + 0.3 * diagram.rowRect(leg).height());
-                QVERIFY2(!near(pixel(image, blank), LegPalette::color(leg), 40),
-                         qPrintable(QStringLiteral("leg %1 stance at %2 s").arg(leg + 1).arg(after)));
+                const QPointF blank(diagram.xForTime(after),
+                                    diagram.rowRect(leg).top() +
+                                        0.3 * diagram.rowRect(leg).height());
+                QVERIFY2(
+                    !near(pixel(image, blank), LegPalette::color(leg), 40),
+                    qPrintable(QStringLiteral("leg %1 stance at %2 s").arg(leg + 1).arg(after)));
             }
         }
-        QVERIFY2(probed >= 2, qPrintable(QStringLiteral("leg %1 has %2 swings in view").arg(leg + 1).arg(probed)));
+        QVERIFY2(
+            probed >= 2,
+            qPrintable(QStringLiteral("leg %1 has %2 swings in view").arg(leg + 1).arg(probed)));
     }
 }
 

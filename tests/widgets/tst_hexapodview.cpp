@@ -39,7 +39,9 @@ void TestHexapodView::stanceFeetFilledSwingFeetHollow()
     QVERIFY(sim.setDphi(dphi).isEmpty());
     sim.step(4000);
     // Walk on to a moment with feet both up and down.
-    for (int i = 0; i < 2000 && (sim.world().swingingCount() == 0 || sim.world().swingingCount() == kLegCount); ++i)
+    for (int i = 0;
+         i < 2000 && (sim.world().swingingCount() == 0 || sim.world().swingingCount() == kLegCount);
+         ++i)
         sim.step(1);
     const int swinging = sim.world().swingingCount();
     QVERIFY(swinging > 0 && swinging < kLegCount);
@@ -69,11 +71,14 @@ void TestHexapodView::stanceFeetFilledSwingFeetHollow()
         QVERIFY2(near(rim, LegPalette::color(leg), 48),
                  qPrintable(QStringLiteral("leg %1 rim %2").arg(leg + 1).arg(rim.name())));
         if (sim.world().inStance(leg)) {
-            QVERIFY2(near(centre, LegPalette::color(leg)),
-                     qPrintable(QStringLiteral("stance leg %1 centre %2").arg(leg + 1).arg(centre.name())));
+            QVERIFY2(
+                near(centre, LegPalette::color(leg)),
+                qPrintable(
+                    QStringLiteral("stance leg %1 centre %2").arg(leg + 1).arg(centre.name())));
         } else {
             QVERIFY2(near(centre, Qt::white, 8),
-                     qPrintable(QStringLiteral("swing leg %1 centre %2").arg(leg + 1).arg(centre.name())));
+                     qPrintable(
+                         QStringLiteral("swing leg %1 centre %2").arg(leg + 1).arg(centre.name())));
         }
     }
     QVERIFY(probed >= 4);

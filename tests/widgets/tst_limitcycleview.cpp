@@ -29,7 +29,8 @@ void TestLimitCycleView::weightsAreDrawnInLegColours_data()
 {
     QTest::addColumn<int>("projection");
     for (int p = 0; p < LimitCycleView::ProjectionCount; ++p)
-        QTest::newRow(qPrintable(LimitCycleView::projectionName(LimitCycleView::Projection(p)))) << p;
+        QTest::newRow(qPrintable(LimitCycleView::projectionName(LimitCycleView::Projection(p))))
+            << p;
 }
 
 void TestLimitCycleView::weightsAreDrawnInLegColours()
@@ -39,8 +40,8 @@ void TestLimitCycleView::weightsAreDrawnInLegColours()
     LearnerState state = sim.state();
     // Six weights spread over every coordinate pair, the CPG state and w_sig away from them.
     for (int leg = 0; leg < kLegCount; ++leg)
-        state.w[leg] = Vec4{-0.45 + 0.18 * leg, 0.45 - 0.18 * leg, 0.05 + 0.09 * leg,
-                            0.5 - 0.09 * leg};
+        state.w[leg] =
+            Vec4{-0.45 + 0.18 * leg, 0.45 - 0.18 * leg, 0.05 + 0.09 * leg, 0.5 - 0.09 * leg};
     state.y = Vec4{0.45, 0.45, 0.55, 0.55};
     state.wSig = Vec4{-0.45, -0.45, 0.6, 0.0};
     QVERIFY(sim.configure(sim.method(), sim.dphi(), sim.seed(), sim.settings(), state).isEmpty());

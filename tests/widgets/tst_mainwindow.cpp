@@ -38,7 +38,10 @@ void failOnWarnings(QtMsgType type, const QMessageLogContext &context, const QSt
         g_previous(type, context, message);
 }
 
-std::string row(const Simulation &sim) { return stateCsvRow(sim.state()); }
+std::string row(const Simulation &sim)
+{
+    return stateCsvRow(sim.state());
+}
 
 } // namespace
 
@@ -137,7 +140,8 @@ void TestMainWindow::badSessionFileKeepsTheState_data()
 {
     QTest::addColumn<QByteArray>("content");
     QTest::newRow("garbage") << QByteArray("\x89PNG\r\n\x1a\n not json at all");
-    QTest::newRow("truncated") << QByteArray("{\"format\": \"gaitlab-session\", \"version\": 1, \"meth");
+    QTest::newRow("truncated") << QByteArray(
+        "{\"format\": \"gaitlab-session\", \"version\": 1, \"meth");
     QTest::newRow("foreign json") << QByteArray("{\"format\": \"something-else\", \"version\": 1}");
     QTest::newRow("empty") << QByteArray();
     QTest::newRow("dt out of range")
@@ -196,7 +200,8 @@ void TestMainWindow::presetsLoad()
     QString error;
     QVERIFY2(window.openSession(path, &error), qPrintable(error));
     const QString name = QFileInfo(path).completeBaseName();
-    QCOMPARE(QString::fromLatin1(methodName(window.simulation()->method())), name.section(QLatin1Char('-'), 0, 0));
+    QCOMPARE(QString::fromLatin1(methodName(window.simulation()->method())),
+             name.section(QLatin1Char('-'), 0, 0));
     const double dphi = name.endsWith(QLatin1String("wave"))         ? kPi / 3.0
                         : name.endsWith(QLatin1String("transition")) ? 2.0 * kPi / 3.0
                                                                      : kPi;

@@ -154,7 +154,8 @@ void TestParameterPanel::outOfRangeTypedValueIsRefused()
     typeInto(box, typed);
     QCOMPARE(refused.count(), 1);
     QCOMPARE(changed.count(), 0);
-    QVERIFY2(refused.first().first().toString().contains(key), qPrintable(refused.first().first().toString()));
+    QVERIFY2(refused.first().first().toString().contains(key),
+             qPrintable(refused.first().first().toString()));
     QVERIFY(m_panel->lastMessage().contains(QStringLiteral("Refused")));
     // The learner is unchanged and the box shows its value again.
     for (const ParameterInfo &info : parameterTable())
@@ -174,7 +175,8 @@ void TestParameterPanel::validTypedValueIsApplied()
     QCOMPARE(m_sim->iteration(), 200);
     typeInto(m_panel->dphiBox(), QStringLiteral("1.5"));
     QCOMPARE(m_sim->dphi(), 1.5);
-    QCOMPARE(m_panel->dphiSlider()->value(), int(std::lround(1.5 / kPi * ParameterPanel::kDphiSteps)));
+    QCOMPARE(m_panel->dphiSlider()->value(),
+             int(std::lround(1.5 / kPi * ParameterPanel::kDphiSteps)));
 }
 
 void TestParameterPanel::resetToDefault()
@@ -199,7 +201,8 @@ void TestParameterPanel::everyHyperparameterHasABoxWithItsEquation()
         QVERIFY(box->toolTip().contains(QString::fromUtf8(info.equation).toHtmlEscaped()) ||
                 box->toolTip().contains(QString::fromUtf8(info.equation)));
         QVERIFY(box->toolTip().contains(QString::fromStdString(formatRange(info))));
-        QCOMPARE(box->value(), QString::number(m_sim->settings().*info.field, 'f', box->decimals()).toDouble());
+        QCOMPARE(box->value(),
+                 QString::number(m_sim->settings().*info.field, 'f', box->decimals()).toDouble());
         QVERIFY(box->minimum() < info.min && box->maximum() > info.max);
     }
 }

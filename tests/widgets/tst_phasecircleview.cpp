@@ -43,7 +43,8 @@ void TestPhaseCircleView::dotsSitAtTheAnglesOfM_data()
     QTest::addColumn<QSize>("size");
     QTest::newRow("spread") << Phases{0.2, 1.2, 2.2, 3.2, 4.2, 5.2} << QSize(520, 360);
     QTest::newRow("reversed") << Phases{5.9, 4.8, 3.7, 2.6, 1.5, 0.4} << QSize(520, 360);
-    QTest::newRow("narrow, legend below") << Phases{0.5, 1.5, 2.5, 3.5, 4.5, 5.5} << QSize(300, 460);
+    QTest::newRow("narrow, legend below")
+        << Phases{0.5, 1.5, 2.5, 3.5, 4.5, 5.5} << QSize(300, 460);
 }
 
 void TestPhaseCircleView::dotsSitAtTheAnglesOfM()
@@ -61,8 +62,9 @@ void TestPhaseCircleView::dotsSitAtTheAnglesOfM()
     for (int leg = 0; leg < kLegCount; ++leg) {
         const QColor seen = pixel(image, onCircle(view, m[leg], view.circleRadius()));
         QVERIFY2(near(seen, LegPalette::color(leg)),
-                 qPrintable(QStringLiteral("leg %1: %2 instead of %3").arg(leg + 1).arg(seen.name(),
-                                                                             LegPalette::color(leg).name())));
+                 qPrintable(QStringLiteral("leg %1: %2 instead of %3")
+                                .arg(leg + 1)
+                                .arg(seen.name(), LegPalette::color(leg).name())));
     }
 }
 
@@ -89,13 +91,14 @@ void TestPhaseCircleView::targetsAreHollowRingsAlignedToLegFour()
         // The ring's outer edge carries the leg's colour, its centre does not (hollow).
         bool edgeSeen = false;
         for (double r = ring - 1.0; r <= ring + 1.0; r += 0.5)
-            edgeSeen = edgeSeen ||
-                       near(pixel(image, onCircle(view, target, view.circleRadius() + r)),
-                            LegPalette::color(leg), 30);
+            edgeSeen =
+                edgeSeen || near(pixel(image, onCircle(view, target, view.circleRadius() + r)),
+                                 LegPalette::color(leg), 30);
         const QColor centre = pixel(image, onCircle(view, target, view.circleRadius()));
         QVERIFY2(edgeSeen, qPrintable(QStringLiteral("leg %1 ring edge not found").arg(leg + 1)));
-        QVERIFY2(!near(centre, LegPalette::color(leg), 12),
-                 qPrintable(QStringLiteral("leg %1 ring centre %2").arg(leg + 1).arg(centre.name())));
+        QVERIFY2(
+            !near(centre, LegPalette::color(leg), 12),
+            qPrintable(QStringLiteral("leg %1 ring centre %2").arg(leg + 1).arg(centre.name())));
     }
 }
 
@@ -117,7 +120,8 @@ void TestPhaseCircleView::snmShowsMeasuredPhases()
         bool stacked = false;
         for (int other = 0; other < leg; ++other)
             stacked = stacked || std::abs(circularDifference(gait.phase[leg] - gait.phase[other])) *
-                                         view.circleRadius() < 2.0 * PhaseCircleView::kDotRadius + 2.0;
+                                         view.circleRadius() <
+                                     2.0 * PhaseCircleView::kDotRadius + 2.0;
         if (stacked)
             continue;
         const QColor seen = pixel(image, onCircle(view, gait.phase[leg], view.circleRadius()));

@@ -140,7 +140,8 @@ void TestSimulation::divergencePausesAndReports()
     QVERIFY(!sim.isRunning());
     QVERIFY(sim.divergence().has_value());
     const QString message = diverged.first().first().toString();
-    QVERIFY2(message.contains(QString::fromStdString(sim.divergence()->quantity)), qPrintable(message));
+    QVERIFY2(message.contains(QString::fromStdString(sim.divergence()->quantity)),
+             qPrintable(message));
     QVERIFY2(message.contains(QString::number(sim.divergence()->iteration)), qPrintable(message));
     QVERIFY2(message.contains(QStringLiteral("dt")), qPrintable(message));
     // The views keep the last finite state.

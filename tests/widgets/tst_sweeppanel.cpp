@@ -59,6 +59,8 @@ private slots:
         for (int i = 0; i < 3; ++i) {
             QCOMPARE(panel.successSeries()->at(i).x(), summaries[i].dphi);
             QCOMPARE(panel.successSeries()->at(i).y(), summaries[i].successRate);
+            QCOMPARE(panel.mirroredSeries()->at(i).y(),
+                     double(summaries[i].mirrored) / summaries[i].seeds);
         }
         int converged = 0;
         for (const SweepSummary &s : summaries)

@@ -83,7 +83,8 @@ void TestViewExporter::pngHasTheRequestedSize_data()
 {
     QTest::addColumn<QString>("kind");
     QTest::addColumn<double>("scale");
-    for (const char *kind : {"limit cycle", "phase circle", "pulses", "phase speed", "hexapod", "gait diagram"})
+    for (const char *kind :
+         {"limit cycle", "phase circle", "pulses", "phase speed", "hexapod", "gait diagram"})
         for (double scale : {1.0, 2.0, 3.0})
             QTest::newRow(qPrintable(QStringLiteral("%1 %2x").arg(QLatin1String(kind)).arg(scale)))
                 << QString::fromLatin1(kind) << scale;
@@ -118,7 +119,8 @@ void TestViewExporter::pngHasTheRequestedSize()
 void TestViewExporter::svgIsValid_data()
 {
     QTest::addColumn<QString>("kind");
-    for (const char *kind : {"limit cycle", "phase circle", "pulses", "phase speed", "hexapod", "gait diagram"})
+    for (const char *kind :
+         {"limit cycle", "phase circle", "pulses", "phase speed", "hexapod", "gait diagram"})
         QTest::newRow(kind) << QString::fromLatin1(kind);
 }
 
@@ -144,8 +146,8 @@ void TestViewExporter::svgIsValid()
     // The view's colours are in the vector drawing.
     file.seek(0);
     const QByteArray svg = file.readAll();
-    const QColor expected = kind == QLatin1String("phase speed") ? PhaseSpeedChart::kSpeedColor
-                                                                 : LegPalette::color(0);
+    const QColor expected =
+        kind == QLatin1String("phase speed") ? PhaseSpeedChart::kSpeedColor : LegPalette::color(0);
     QVERIFY(svg.contains(expected.name().toLatin1()));
 }
 
@@ -155,14 +157,16 @@ void TestViewExporter::badPathOrScaleIsReported()
     view.setSimulation(&m_sim);
     view.resize(200, 200);
     QString error;
-    QVERIFY(!ViewExporter::savePng(&view, m_dir.filePath(QStringLiteral("no/such/dir/x.png")), 1.0, &error));
+    QVERIFY(!ViewExporter::savePng(&view, m_dir.filePath(QStringLiteral("no/such/dir/x.png")), 1.0,
+                                   &error));
     QVERIFY(!error.isEmpty());
     error.clear();
     QVERIFY(!ViewExporter::savePng(&view, m_dir.filePath(QStringLiteral("x.png")), 0.0, &error));
     QVERIFY(!error.isEmpty());
     QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("x.png"))));
     error.clear();
-    QVERIFY(!ViewExporter::saveSvg(&view, m_dir.filePath(QStringLiteral("no/such/dir/x.svg")), &error));
+    QVERIFY(
+        !ViewExporter::saveSvg(&view, m_dir.filePath(QStringLiteral("no/such/dir/x.svg")), &error));
     QVERIFY(!error.isEmpty());
 }
 

@@ -18,11 +18,15 @@ namespace widgettesting {
 
 inline bool near(const QColor &a, const QColor &b, int tolerance = 24)
 {
-    return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
+    return std::abs(a.red() - b.red()) <= tolerance &&
+           std::abs(a.green() - b.green()) <= tolerance &&
            std::abs(a.blue() - b.blue()) <= tolerance;
 }
 
-inline QString describe(const QColor &c) { return c.name(); }
+inline QString describe(const QColor &c)
+{
+    return c.name();
+}
 
 // The pixel at a widget position of a grab (device pixel ratio 1 offscreen).
 inline QColor pixel(const QImage &image, QPointF at)

@@ -764,4 +764,4 @@ void TestSessionFile::failedSaveToMissingFolderOrDevice()
 }
 
 QTEST_GUILESS_MAIN(TestSessionFile)
-#include "test_sessionfile.moc"
+#include "tst_sessionfile.moc"

@@ -238,4 +238,4 @@ void TestAutosave::noSourceWritesNothing()
 }
 
 QTEST_GUILESS_MAIN(TestAutosave)
-#include "test_autosave.moc"
+#include "tst_autosave.moc"
