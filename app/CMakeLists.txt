@@ -9,6 +9,7 @@ qt_add_executable(gaitlab-cli
     clicommands.cpp clicommands.h
     climain.cpp
     clisweep.cpp
+    csvtrace.cpp csvtrace.h
     cliwalk.cpp
 )
 target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)

@@ -3,12 +3,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <chrono>
 #include <numeric>
 
 #include "batchrunner.h"
+#include "csvtrace.h"
 #include "learner.h"
 #include "statecsv.h"
 
@@ -68,28 +68,25 @@ QJsonObject learnReport(const CliArguments &args, const Learner &learner)
     }
     report["legs"] = legs;
     if (const auto &divergence = learner.divergence())
-        report["diverged"] = QJsonObject{{"quantity", QString::fromStdString(divergence->quantity)},
-                                         {"iteration", static_cast<qint64>(divergence->iteration)}};
+        report["diverged"] = divergenceJson(*divergence);
     return report;
 }
 
 } // namespace
 
+QJsonObject divergenceJson(const Divergence &divergence)
+{
+    return QJsonObject{{"quantity", QString::fromStdString(divergence.quantity)},
+                       {"iteration", static_cast<qint64>(divergence.iteration)}};
+}
+
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
 {
     Learner learner(args.method, args.settings, args.dphi, args.seed);
-    QSaveFile trace(args.tracePath);
-    QTextStream traceOut;
-    if (!args.tracePath.isEmpty()) {
-        if (!trace.open(QIODevice::WriteOnly | QIODevice::Text)) {
-            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
-                << "\n";
-            return CliBadArguments;
-        }
-        traceOut.setDevice(&trace);
-        traceOut << QString::fromStdString(stateCsvHeader()) << "\n";
-        traceOut << QString::fromStdString(stateCsvRow(learner.state())) << "\n";
-    }
+    CsvTrace trace(args.tracePath);
+    if (!trace.open(QString::fromStdString(stateCsvHeader()), err))
+        return CliBadArguments;
+    trace.write(QString::fromStdString(stateCsvRow(learner.state())));
     Progress progress(err, args.iterations);
     const std::int64_t chunk = args.tracePath.isEmpty() ? 10000 : args.every;
     std::int64_t traced = 0;
@@ -98,21 +95,15 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
         learner.step(n);
         // Every K-th state, and the last one (also when a divergence stopped the run early).
         const bool last = learner.iteration() == args.iterations || learner.divergence();
-        if (!args.tracePath.isEmpty() && learner.iteration() != traced &&
+        if (trace.enabled() && learner.iteration() != traced &&
             (learner.iteration() % args.every == 0 || last)) {
             traced = learner.iteration();
-            traceOut << QString::fromStdString(stateCsvRow(learner.state())) << "\n";
+            trace.write(QString::fromStdString(stateCsvRow(learner.state())));
         }
         progress.update(learner.iteration());
     }
-    if (!args.tracePath.isEmpty()) {
-        traceOut.flush();
-        if (!trace.commit()) {
-            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
-                << "\n";
-            return CliInternalError;
-        }
-    }
+    if (!trace.commit(err))
+        return CliInternalError;
     out << QJsonDocument(learnReport(args, learner)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)

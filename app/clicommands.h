@@ -1,8 +1,10 @@
 #pragma once
 
+#include <QJsonObject>
 #include <QTextStream>
 
 #include "cliarguments.h"
+#include "learnerstate.h"
 
 // Exit codes of gaitlab-cli.
 enum CliExit
@@ -12,6 +14,9 @@ enum CliExit
     CliBadArguments = 2,
     CliDiverged = 3
 };
+
+// {quantity, iteration}: how every command reports a diverged run (SPEC §11).
+QJsonObject divergenceJson(const gaitlab::Divergence &divergence);
 
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err);
 int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err);

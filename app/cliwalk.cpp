@@ -3,11 +3,11 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
 #include "clicommands.h"
+#include "csvtrace.h"
 #include "hexapodwalk.h"
 #include "learner.h"
 
@@ -82,8 +82,7 @@ QJsonObject walkReport(const CliArguments &args, const Learner &learner, const H
                        {"disabled_legs", disabled},
                        {"legs_never_down", neverDown}};
     if (const auto &divergence = learner.divergence())
-        report["diverged"] = QJsonObject{{"quantity", QString::fromStdString(divergence->quantity)},
-                                         {"iteration", static_cast<qint64>(divergence->iteration)}};
+        report["diverged"] = divergenceJson(*divergence);
     return report;
 }
 
@@ -117,34 +116,21 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
 
     Learner learner(args.method, args.settings, args.dphi, args.seed);
     HexapodWalk walk(config, args.idealPhases);
-    QSaveFile trace(args.tracePath);
-    QTextStream traceOut;
-    if (!args.tracePath.isEmpty()) {
-        if (!trace.open(QIODevice::WriteOnly | QIODevice::Text)) {
-            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
-                << "\n";
-            return CliBadArguments;
-        }
-        traceOut.setDevice(&trace);
-        traceOut << traceHeader() << "\n" << traceRow(walk.world()) << "\n";
-    }
+    CsvTrace trace(args.tracePath);
+    if (!trace.open(traceHeader(), err))
+        return CliBadArguments;
+    trace.write(traceRow(walk.world()));
 
     learner.step(args.iterations);
     const auto total = static_cast<std::int64_t>(walkIterations);
     for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
         if (!walk.step(learner))
             break;
-        if (!args.tracePath.isEmpty() && walk.world().iteration() % args.every == 0)
-            traceOut << traceRow(walk.world()) << "\n";
+        if (trace.enabled() && walk.world().iteration() % args.every == 0)
+            trace.write(traceRow(walk.world()));
     }
-    if (!args.tracePath.isEmpty()) {
-        traceOut.flush();
-        if (!trace.commit()) {
-            err << "error: cannot write trace '" << args.tracePath << "': " << trace.errorString()
-                << "\n";
-            return CliInternalError;
-        }
-    }
+    if (!trace.commit(err))
+        return CliInternalError;
     out << QJsonDocument(walkReport(args, learner, walk)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)

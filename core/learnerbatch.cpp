@@ -73,6 +73,17 @@ void LearnerBatch::step()
         ++m_iteration;
 }
 
+void LearnerBatch::stepCpg(std::size_t begin, std::size_t end)
+{
+    const double *cur[kCpgDim];
+    double *next[kCpgDim];
+    for (int k = 0; k < kCpgDim; ++k) {
+        cur[k] = m_lanes.cur(kY + k) + begin;
+        next[k] = m_lanes.next(kY + k) + begin;
+    }
+    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
+}
+
 void LearnerBatch::run(std::int64_t iterations)
 {
     for (std::int64_t i = 0; i < iterations; ++i)

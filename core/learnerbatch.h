@@ -73,6 +73,8 @@ protected:
     // Reads every component of lanes [begin, end) of m_lanes.cur() and writes every
     // component of those lanes of next().
     virtual void computeNext(std::size_t begin, std::size_t end) = 0;
+    // The CPG part of computeNext(), the same for both methods: y of lanes [begin, end).
+    void stepCpg(std::size_t begin, std::size_t end);
     virtual void initialiseLane(std::size_t lane, SeededRandom &random) = 0;
     virtual void gatherLane(std::size_t lane, LearnerState &state) const = 0;
     virtual void scatterLane(std::size_t lane, const LearnerState &state) = 0;

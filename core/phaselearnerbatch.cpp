@@ -4,7 +4,6 @@
 
 #include "circular.h"
 #include "fastexp.h"
-#include "matsuoka.h"
 #include "seededrandom.h"
 #include "vicinity.h"
 
@@ -23,13 +22,7 @@ PhaseLearnerBatch::PhaseLearnerBatch(std::size_t instances, const Settings &sett
 
 void PhaseLearnerBatch::computeNext(std::size_t begin, std::size_t end)
 {
-    const double *cur[kCpgDim];
-    double *next[kCpgDim];
-    for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k) + begin;
-        next[k] = m_lanes.next(kY + k) + begin;
-    }
-    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
+    stepCpg(begin, end); // first: the training signal reads the new y
     stepCycleWeights(m_lanes, m_settings, begin, end);
     stepPhaseWeights(m_lanes, m_settings, m_dphi, begin, end);
     stepTrainingSignal(m_lanes, m_settings, time(), begin, end);

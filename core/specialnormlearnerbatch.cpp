@@ -4,7 +4,6 @@
 
 #include "circular.h"
 #include "lanebuffer.h"
-#include "matsuoka.h"
 #include "seededrandom.h"
 #include "vicinity.h"
 
@@ -38,13 +37,7 @@ void SpecialNormLearnerBatch::parametersChanged()
 
 void SpecialNormLearnerBatch::computeNext(std::size_t begin, std::size_t end)
 {
-    const double *cur[kCpgDim];
-    double *next[kCpgDim];
-    for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k) + begin;
-        next[k] = m_lanes.next(kY + k) + begin;
-    }
-    matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
+    stepCpg(begin, end);
     stepWeights(begin, end);
 }
 

@@ -46,6 +46,18 @@ public:
         return axis;
     }
 
+    // An axis for values in [0, 1] (pulses, s-hat, p): a little headroom, ticks at 0, 0.5, 1.
+    static QValueAxis *makeUnitAxis(const QString &title)
+    {
+        QValueAxis *axis = makeAxis(title);
+        axis->setRange(0.0, 1.08);
+        axis->setTickType(QValueAxis::TicksDynamic);
+        axis->setTickAnchor(0.0);
+        axis->setTickInterval(0.5);
+        axis->setLabelFormat(QStringLiteral("%.1f"));
+        return axis;
+    }
+
     // Adds the axes to the chart and attaches every series already in it to both.
     static void attachAxes(QChart *chart, QValueAxis *x, QValueAxis *y)
     {

@@ -77,12 +77,7 @@ PulseChart::PulseChart(QWidget *parent)
     chart->addSeries(m_phase);
 
     m_axisX = ChartStyle::makeAxis(tr("t (iteration/100)"));
-    m_axisY = ChartStyle::makeAxis(QString());
-    m_axisY->setRange(0.0, 1.08);
-    m_axisY->setTickType(QValueAxis::TicksDynamic);
-    m_axisY->setTickAnchor(0.0);
-    m_axisY->setTickInterval(0.5);
-    m_axisY->setLabelFormat(QStringLiteral("%.1f"));
+    m_axisY = ChartStyle::makeUnitAxis(QString());
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
 

@@ -24,12 +24,7 @@ PulsePeakChart::PulsePeakChart(QWidget *parent)
         m_peaks[leg] = series;
     }
     m_axisX = ChartStyle::makeAxis(tr("t"));
-    m_axisY = ChartStyle::makeAxis(tr("peak"));
-    m_axisY->setRange(0.0, 1.08);
-    m_axisY->setTickType(QValueAxis::TicksDynamic);
-    m_axisY->setTickAnchor(0.0);
-    m_axisY->setTickInterval(0.5);
-    m_axisY->setLabelFormat(QStringLiteral("%.1f"));
+    m_axisY = ChartStyle::makeUnitAxis(tr("peak"));
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
 
