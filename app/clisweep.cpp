@@ -2,6 +2,7 @@
 // trailing '#' comment lines (so the whole output still loads as CSV with comment='#');
 // progress on stderr.
 
+#include <QLocale>
 #include <QString>
 
 #include <chrono>
@@ -15,9 +16,10 @@ using namespace gaitlab;
 
 namespace {
 
+// The shortest text that reads back as the same double: 2.9, not 2.8999999999999999.
 QString number(double value)
 {
-    return QString::number(value, 'g', 17);
+    return QString::number(value, 'g', QLocale::FloatingPointShortest);
 }
 
 } // namespace

@@ -65,8 +65,12 @@ std::vector<double> GaitSweep::dphiValues(double from, double to, double step)
     if (!(step > 0.0) || !(to >= from))
         return values;
     const auto count = static_cast<std::int64_t>(std::floor((to - from) / step + 1e-9));
-    for (std::int64_t i = 0; i <= count; ++i)
-        values.push_back(from + static_cast<double>(i) * step);
+    // Rounded to 12 decimals, so 0.1:3.0:0.1 gives 0.3 rather than 0.30000000000000004 in the
+    // table and on the axis; never past `to` (which may be pi exactly).
+    for (std::int64_t i = 0; i <= count; ++i) {
+        const double value = std::round((from + static_cast<double>(i) * step) * 1e12) / 1e12;
+        values.push_back(std::min(value, to));
+    }
     return values;
 }
 
