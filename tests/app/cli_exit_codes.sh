@@ -2,20 +2,7 @@
 # gaitlab-cli end to end: JSON on stdout for good input, exit 2 with one "error: ..." line on
 # stderr for bad input, exit 3 with the JSON still printed for a diverged run.
 set -u
-cli=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect_refused() {
-    "$cli" "$@" >"$work/out" 2>"$work/err"
-    local rc=$?
-    [ $rc -eq 2 ] || fail "exit $rc (want 2): $*"
-    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "stderr is not one line: $* -> $(cat "$work/err")"
-    grep -q '^error: ' "$work/err" || fail "no 'error:' line: $*"
-    [ ! -s "$work/out" ] || fail "stdout not empty: $*"
-}
+. "$(dirname "$0")/clitesting.sh" "$1"
 
 expect_refused learn --method xyz
 expect_refused learn --dphi 3.5
@@ -51,8 +38,4 @@ for key in seconds ns_per_cpg_step cpgs iterations; do
     grep -q "$key" "$work/out" || fail "bench JSON lacks $key"
 done
 
-if [ $failures -gt 0 ]; then
-    echo "$failures failures"
-    exit 1
-fi
-echo "gaitlab-cli contract: all checks passed"
+finish "gaitlab-cli contract"

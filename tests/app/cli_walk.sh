@@ -2,20 +2,7 @@
 # gaitlab-cli walk end to end (SPEC §11): the JSON keys, a disabled leg in the report, the
 # trace, and exit 2 with one "error: ..." line for bad walk arguments.
 set -u
-cli=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect_refused() {
-    "$cli" "$@" >"$work/out" 2>"$work/err"
-    local rc=$?
-    [ $rc -eq 2 ] || fail "exit $rc (want 2): $*"
-    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "stderr is not one line: $* -> $(cat "$work/err")"
-    grep -q '^error: ' "$work/err" || fail "no 'error:' line: $*"
-    [ ! -s "$work/out" ] || fail "stdout not empty: $*"
-}
+. "$(dirname "$0")/clitesting.sh" "$1"
 
 expect_refused walk --dphi wave --step-length 0.5
 expect_refused walk --dphi wave --step-length abc
@@ -48,8 +35,4 @@ head -1 "$work/walk.csv" | grep -q '^iteration,time,x,y,heading,.*foot6_stance$'
 "$cli" walk --dphi wave --seconds 5 --ideal >"$work/out" 2>"$work/err" || fail "ideal walk exit"
 grep -q '"gait": "ideal"' "$work/out" || fail "ideal walk not reported as ideal"
 
-if [ $failures -gt 0 ]; then
-    echo "$failures failures"
-    exit 1
-fi
-echo "gaitlab-cli walk: all checks passed"
+finish "gaitlab-cli walk"
