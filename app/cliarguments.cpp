@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace {
@@ -19,7 +20,14 @@ QString usage()
         "        [--step-length M] [--disable-leg N ...] [--ideal] [--trace FILE.csv]\n"
         "  bench --method plm|snm --cpgs N --iterations N [--threads T]\n"
         "  sweep --method plm|snm --dphi FROM:TO:STEP --seeds A:B --iterations N [--threads T]\n"
-        "VALUE: radians (1.047), pi/3-style fractions, or wave|transition|tripod.\n");
+        "        [--theta FROM:TO:STEP]\n"
+        "learn, walk and sweep also take (SPEC §12):\n"
+        "  --legs 4|6|8 --gait NAME | --dphi VALUE --theta VALUE\n"
+        "  --fail-leg N ... [--fail-at ITERATION] [--no-adapt]\n"
+        "VALUE: radians (1.047), pi/3-style fractions, or a gait name; theta in [0, 2pi), default "
+        "pi.\n"
+        "Gaits: wave, alternating (all bodies); tripod, transition, ripple (6 legs);\n"
+        "       trot, walk, bound (4 legs).\n");
 }
 
 std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, std::int64_t max)
@@ -31,8 +39,19 @@ std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, st
     return value;
 }
 
-std::optional<double> parseDphiText(const QString &text, QString *error)
+std::optional<double> parseDphiText(const QString &text, QString *error,
+                                    const gaitlab::LegLayout &legs = gaitlab::LegLayout::hexapod())
 {
+    if (gaitlab::isGaitName(text.toStdString())) {
+        const auto gait = gaitlab::findGait(legs, text.toStdString());
+        if (!gait) {
+            *error = QStringLiteral("'%1' is not a gait of the %2; its gaits: %3")
+                         .arg(text, QString::fromStdString(legs.bodyName()),
+                              QString::fromStdString(gaitlab::gaitNames(legs)));
+            return std::nullopt;
+        }
+        return gait->dphi;
+    }
     const auto value = gaitlab::parseDphi(text.toStdString());
     if (!value) {
         *error =
@@ -44,6 +63,53 @@ std::optional<double> parseDphiText(const QString &text, QString *error)
         return std::nullopt;
     }
     return value;
+}
+
+std::optional<double> parseThetaText(const QString &text, QString *error)
+{
+    const auto value = gaitlab::parseDphi(text.toStdString());
+    if (!value || gaitlab::isGaitName(text.toStdString())) {
+        *error = QStringLiteral("--theta '%1' is not a number or a pi fraction").arg(text);
+        return std::nullopt;
+    }
+    if (const auto problem = gaitlab::validateTheta(*value)) {
+        *error = QString::fromStdString(*problem);
+        return std::nullopt;
+    }
+    return value;
+}
+
+// FROM:TO:STEP of angles, each end checked by parse; fills from, to, step.
+bool parseAngleRange(const QString &option, const QString &text,
+                     const std::function<std::optional<double>(const QString &, QString *)> &parse,
+                     double *from, double *to, double *step, QString *error)
+{
+    const QStringList parts = text.split(':');
+    if (parts.size() != 3) {
+        *error = QStringLiteral("%1 for sweep is FROM:TO:STEP, got '%2'").arg(option, text);
+        return false;
+    }
+    const auto first = parse(parts[0], error);
+    const auto last = first ? parse(parts[1], error) : std::nullopt;
+    const auto increment = last ? gaitlab::parseDphi(parts[2].toStdString()) : std::nullopt;
+    if (!first || !last)
+        return false;
+    if (!increment || !std::isfinite(*increment) || *increment <= 0.0) {
+        *error = QStringLiteral("%1 STEP '%2' must be a positive number").arg(option, parts[2]);
+        return false;
+    }
+    if (*last < *first) {
+        *error = QStringLiteral("%1 TO must not be below FROM").arg(option);
+        return false;
+    }
+    if ((*last - *first) / *increment > 10000.0) {
+        *error = QStringLiteral("%1 gives more than 10000 values").arg(option);
+        return false;
+    }
+    *from = *first;
+    *to = *last;
+    *step = *increment;
+    return true;
 }
 
 } // namespace
@@ -83,9 +149,16 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     const QCommandLineOption stepLength("step-length", "step length in metres", "m");
     const QCommandLineOption disableLeg("disable-leg", "leg 1-6 that never touches down", "leg");
     const QCommandLineOption ideal("ideal", "walk with the target phases");
+    const QCommandLineOption legs("legs", "4, 6 or 8", "n");
+    const QCommandLineOption gait("gait", "named gait", "name");
+    const QCommandLineOption theta("theta", "contralateral offset", "value");
+    const QCommandLineOption failLeg("fail-leg", "leg that fails", "leg");
+    const QCommandLineOption failAt("fail-at", "iteration the legs fail at", "n");
+    const QCommandLineOption noAdapt("no-adapt", "keep the gait when legs fail");
     const QCommandLineOption help({"h", "help"}, "help");
-    parser.addOptions({method, dphi, seed, seeds, iterations, set, trace, every, seconds, cpgs,
-                       threads, stepLength, disableLeg, ideal, help});
+    parser.addOptions({method, dphi,    seed,  seeds,   iterations, set,        trace,
+                       every,  seconds, cpgs,  threads, stepLength, disableLeg, ideal,
+                       legs,   gait,    theta, failLeg, failAt,     noAdapt,    help});
 
     QStringList withProgram = arguments;
     withProgram[0] = QStringLiteral("gaitlab-cli");
@@ -114,31 +187,45 @@ CliParseResult parseCliArguments(const QStringList &arguments)
                 QStringLiteral("unknown method '%1'; plm or snm").arg(parser.value(method)));
         args.method = *parsed;
     }
+    // The body first: gait names and leg numbers are the body's.
+    const bool bodyCommand = args.command != "bench";
+    if (parser.isSet(legs)) {
+        const auto parsed = parseCount(parser.value(legs), 0, 100);
+        if (!parsed || !gaitlab::LegLayout::validLegCount(static_cast<int>(*parsed)))
+            return fail(QStringLiteral("--legs '%1': %2")
+                            .arg(parser.value(legs),
+                                 QString::fromStdString(gaitlab::LegLayout::legCountRange())));
+        args.legs = gaitlab::LegLayout::symmetric(static_cast<int>(*parsed) / 2);
+    }
+    const auto bodyParse = [&args](const QString &text, QString *error) {
+        return parseDphiText(text, error, args.legs);
+    };
+    if (parser.isSet(gait)) {
+        if (args.command == "sweep")
+            return fail(QStringLiteral("sweep takes --dphi and --theta ranges, not --gait"));
+        if (parser.isSet(dphi) || parser.isSet(theta))
+            return fail(QStringLiteral("--gait sets dphi and theta; give it or --dphi/--theta"));
+        const std::string name = parser.value(gait).toStdString();
+        const auto named = gaitlab::findGait(args.legs, name);
+        if (!named)
+            return fail(QStringLiteral("--gait '%1' %2 the %3; its gaits: %4")
+                            .arg(parser.value(gait),
+                                 gaitlab::isGaitName(name) ? QStringLiteral("does not fit")
+                                                           : QStringLiteral("is not a gait of"),
+                                 QString::fromStdString(args.legs.bodyName()),
+                                 QString::fromStdString(gaitlab::gaitNames(args.legs))));
+        args.dphi = named->dphi;
+        args.theta = named->theta;
+    }
     if (parser.isSet(dphi)) {
         if (args.command == "sweep") {
-            const QStringList parts = parser.value(dphi).split(':');
-            if (parts.size() != 3)
-                return fail(QStringLiteral("--dphi for sweep is FROM:TO:STEP, got '%1'")
-                                .arg(parser.value(dphi)));
             QString error;
-            const auto from = parseDphiText(parts[0], &error);
-            const auto to = from ? parseDphiText(parts[1], &error) : std::nullopt;
-            const auto step = to ? gaitlab::parseDphi(parts[2].toStdString()) : std::nullopt;
-            if (!from || !to)
+            if (!parseAngleRange("--dphi", parser.value(dphi), bodyParse, &args.dphiFrom,
+                                 &args.dphiTo, &args.dphiStep, &error))
                 return fail(error);
-            if (!step || !std::isfinite(*step) || *step <= 0.0)
-                return fail(
-                    QStringLiteral("--dphi STEP '%1' must be a positive number").arg(parts[2]));
-            if (*to < *from)
-                return fail(QStringLiteral("--dphi TO must not be below FROM"));
-            if ((*to - *from) / *step > 10000.0)
-                return fail(QStringLiteral("--dphi gives more than 10000 values"));
-            args.dphiFrom = *from;
-            args.dphiTo = *to;
-            args.dphiStep = *step;
         } else {
             QString error;
-            const auto parsed = parseDphiText(parser.value(dphi), &error);
+            const auto parsed = bodyParse(parser.value(dphi), &error);
             if (!parsed)
                 return fail(error);
             args.dphi = *parsed;
@@ -146,6 +233,43 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     } else if (args.command == "sweep") {
         return fail(QStringLiteral("sweep needs --dphi FROM:TO:STEP"));
     }
+    if (parser.isSet(theta)) {
+        QString error;
+        if (args.command == "sweep") {
+            if (!parseAngleRange("--theta", parser.value(theta), parseThetaText, &args.thetaFrom,
+                                 &args.thetaTo, &args.thetaStep, &error))
+                return fail(error);
+        } else {
+            const auto parsed = parseThetaText(parser.value(theta), &error);
+            if (!parsed)
+                return fail(error);
+            args.theta = *parsed;
+        }
+    }
+    if (!bodyCommand && (parser.isSet(legs) || parser.isSet(theta) || parser.isSet(failLeg)))
+        return fail(QStringLiteral("bench runs the thesis's six-leg instances; --legs, --theta "
+                                   "and --fail-leg are for learn, walk and sweep"));
+    for (const QString &leg : parser.values(failLeg)) {
+        const auto number = parseCount(leg, 1, args.legs.count());
+        if (!number)
+            return fail(QStringLiteral("--fail-leg '%1' must be a leg number 1-%2 of the %3")
+                            .arg(leg)
+                            .arg(args.legs.count())
+                            .arg(QString::fromStdString(args.legs.bodyName())));
+        args.failedLegs.set(static_cast<std::size_t>(*number - 1));
+    }
+    if (args.failedLegs.any() && args.failedLegs == args.legs.all())
+        return fail(QStringLiteral("--fail-leg: at least one leg must keep working"));
+    if (parser.isSet(failAt)) {
+        const auto parsed = parseCount(parser.value(failAt), 0, 10'000'000'000LL);
+        if (!parsed)
+            return fail(QStringLiteral("--fail-at '%1' must be a whole number in [0, 1e10]")
+                            .arg(parser.value(failAt)));
+        if (args.failedLegs.none())
+            return fail(QStringLiteral("--fail-at needs at least one --fail-leg"));
+        args.failAt = *parsed;
+    }
+    args.adapt = !parser.isSet(noAdapt);
     constexpr std::int64_t maxCount = std::numeric_limits<std::int64_t>::max() / 4;
     if (parser.isSet(seed)) {
         const auto parsed =
@@ -208,8 +332,10 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         args.stepLength = *parsed;
     }
     for (const QString &leg : parser.values(disableLeg)) {
-        if (!parseCount(leg, 1, 6))
-            return fail(QStringLiteral("--disable-leg '%1' must be a leg number 1-6").arg(leg));
+        if (!parseCount(leg, 1, args.legs.count()))
+            return fail(QStringLiteral("--disable-leg '%1' must be a leg number 1-%2")
+                            .arg(leg)
+                            .arg(args.legs.count()));
         args.disabledLegs.append(leg);
     }
     args.idealPhases = parser.isSet(ideal);

@@ -6,7 +6,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "legs.h"
+#include "gaitspec.h"
+#include "leglayout.h"
 #include "settings.h"
 
 // What a gaitlab-cli command line asks for, parsed and validated. Parsing never exits or
@@ -16,6 +17,13 @@ struct CliArguments
     QString command; // learn, walk, bench, sweep
     gaitlab::Method method = gaitlab::Method::Plm;
     double dphi = 2.0 * gaitlab::kPi / 3.0;
+    // SPEC §12: the body, the contralateral offset, legs that fail at an iteration and
+    // whether the gait generator adapts the gait to the legs that are left.
+    gaitlab::LegLayout legs = gaitlab::LegLayout::hexapod();
+    double theta = gaitlab::kPi;
+    gaitlab::LegMask failedLegs;
+    std::int64_t failAt = 0;
+    bool adapt = true;
     std::uint64_t seed = 1;
     std::int64_t iterations = 20000;
     gaitlab::Settings settings;
@@ -26,12 +34,18 @@ struct CliArguments
     int threads = 1;
     // sweep
     double dphiFrom = 0.0, dphiTo = 0.0, dphiStep = 0.0;
+    double thetaFrom = gaitlab::kPi, thetaTo = gaitlab::kPi, thetaStep = 1.0; // one theta
     std::uint64_t seedFrom = 1, seedTo = 1;
     // walk
     double stepLength = 0.0; // 0: the world's default
     QStringList disabledLegs;
     bool idealPhases = false;
 };
+
+inline gaitlab::GaitSpec gaitOf(const CliArguments &args)
+{
+    return {args.dphi, args.theta};
+}
 
 struct CliParseResult
 {

@@ -39,7 +39,8 @@ private:
     std::int64_t m_lastTenth = 0;
 };
 
-QJsonObject learnReport(const CliArguments &args, const Learner &learner)
+QJsonObject learnReport(const CliArguments &args, const Learner &learner,
+                        const FailureState &failure)
 {
     const GaitMeasurement gait = learner.measureGait();
     const LearnerState &state = learner.state();
@@ -57,22 +58,84 @@ QJsonObject learnReport(const CliArguments &args, const Learner &learner)
         report["started"] = state.started;
     }
     QJsonArray legs;
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < learner.legs().count(); ++leg) {
         QJsonObject row{{"leg", leg + 1},
                         {"phase", gait.phase[leg]},
                         {"target", gait.target[leg]},
                         {"amplitude", gait.amplitude[leg]}};
         if (args.method == Method::Plm)
             row["m"] = state.m[leg];
+        if (gait.failed[leg])
+            row["failed"] = true;
         legs.append(row);
     }
     report["legs"] = legs;
+    addBodyJson(report, args, learner, failure);
     if (const auto &divergence = learner.divergence())
         report["diverged"] = divergenceJson(*divergence);
     return report;
 }
 
 } // namespace
+
+void stepWithFailure(Learner &learner, HexapodConfig &robot, const CliArguments &args,
+                     std::int64_t until, FailureState &failure, QTextStream &err)
+{
+    if (!failure.applied && args.failedLegs.any() && learner.iteration() < args.failAt)
+        learner.step(std::min(until, args.failAt) - learner.iteration());
+    if (!failure.applied && args.failedLegs.any() && learner.iteration() >= args.failAt &&
+        !learner.divergence()) {
+        failure.applied = true;
+        failure.choice = failLegs(learner, robot, args.failedLegs, args.adapt);
+        if (failure.choice) {
+            const std::string choice = describeChoice(learner.legs(), *failure.choice);
+            if (failure.choice->stable)
+                err << "adapted: " << QString::fromStdString(choice) << "\n";
+            else
+                err << "warning: no statically stable gait exists for the legs that are left; "
+                       "kept the best found: "
+                    << QString::fromStdString(choice) << "\n";
+            err.flush();
+        }
+    }
+    if (learner.iteration() < until)
+        learner.step(until - learner.iteration());
+}
+
+void addBodyJson(QJsonObject &report, const CliArguments &args, const Learner &learner,
+                 const FailureState &failure)
+{
+    report["leg_count"] = learner.legs().count();
+    report["theta"] = args.theta;
+    const std::string name = gaitName(learner.legs(), gaitOf(args));
+    if (!name.empty())
+        report["gait_name"] = QString::fromStdString(name);
+    QJsonArray failed;
+    for (int leg = 0; leg < learner.legs().count(); ++leg)
+        if (learner.failedLegs()[leg])
+            failed.append(leg + 1);
+    report["failed_legs"] = failed;
+    if (args.failedLegs.any())
+        report["fail_at"] = static_cast<qint64>(args.failAt);
+    if (failure.choice) {
+        const GaitChoice &choice = *failure.choice;
+        QJsonArray shifts;
+        for (int leg = 0; leg < learner.legs().count(); ++leg)
+            shifts.append(choice.footShift[leg]);
+        QJsonObject adapted{{"dphi", choice.gait.dphi},
+                            {"theta", choice.gait.theta},
+                            {"statically_stable", choice.stable},
+                            {"nominal_margin", choice.margin},
+                            {"relative_speed", choice.relativeSpeed},
+                            {"foot_shift", shifts},
+                            {"candidates", choice.candidates}};
+        const std::string adaptedName = gaitName(learner.legs(), choice.gait);
+        if (!adaptedName.empty())
+            adapted["gait"] = QString::fromStdString(adaptedName);
+        report["adapted"] = adapted;
+        report["stable_gait_exists"] = choice.stable;
+    }
+}
 
 QJsonObject divergenceJson(const Divergence &divergence)
 {
@@ -82,9 +145,11 @@ QJsonObject divergenceJson(const Divergence &divergence)
 
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
 {
-    Learner learner(args.method, args.settings, args.dphi, args.seed);
+    Learner learner(args.method, args.settings, args.legs, gaitOf(args), args.seed);
+    HexapodConfig robot = HexapodConfig::forLegs(args.legs);
+    FailureState failure;
     CsvTrace trace(args.tracePath);
-    if (!trace.open(QString::fromStdString(stateCsvHeader()), err))
+    if (!trace.open(QString::fromStdString(stateCsvHeader(args.legs.count())), err))
         return CliBadArguments;
     trace.write(QString::fromStdString(stateCsvRow(learner.state())));
     Progress progress(err, args.iterations);
@@ -92,7 +157,7 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     std::int64_t traced = 0;
     while (learner.iteration() < args.iterations && !learner.divergence()) {
         const std::int64_t n = std::min(chunk, args.iterations - learner.iteration());
-        learner.step(n);
+        stepWithFailure(learner, robot, args, learner.iteration() + n, failure, err);
         // Every K-th state, and the last one (also when a divergence stopped the run early).
         const bool last = learner.iteration() == args.iterations || learner.divergence();
         if (trace.enabled() && learner.iteration() != traced &&
@@ -104,7 +169,9 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     }
     if (!trace.commit(err))
         return CliInternalError;
-    out << QJsonDocument(learnReport(args, learner)).toJson(QJsonDocument::Indented);
+    // Legs that fail at the very end (or at 0 with no iterations) still fail.
+    stepWithFailure(learner, robot, args, learner.iteration(), failure, err);
+    out << QJsonDocument(learnReport(args, learner, failure)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)
             << " became non-finite at iteration " << divergence->iteration

@@ -3,8 +3,15 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <optional>
+
 #include "cliarguments.h"
+#include "gaitadaptation.h"
 #include "learnerstate.h"
+
+namespace gaitlab {
+class Learner;
+}
 
 // Exit codes of gaitlab-cli.
 enum CliExit
@@ -17,6 +24,21 @@ enum CliExit
 
 // {quantity, iteration}: how every command reports a diverged run (SPEC §11).
 QJsonObject divergenceJson(const gaitlab::Divergence &divergence);
+
+// The leg failure of --fail-leg/--fail-at as learn and walk meet it: steps the learner up to
+// `until` iterations, failing the legs (and adapting the gait, and the robot's feet) when the
+// learner reaches args.failAt. Returns the steps taken; *adapted receives the choice.
+struct FailureState
+{
+    bool applied = false;
+    std::optional<gaitlab::GaitChoice> choice;
+};
+void stepWithFailure(gaitlab::Learner &learner, gaitlab::HexapodConfig &robot,
+                     const CliArguments &args, std::int64_t until, FailureState &failure,
+                     QTextStream &err);
+// leg_count, theta, failed_legs, adapted {...}: the SPEC §12 part of learn's and walk's JSON.
+void addBodyJson(QJsonObject &report, const CliArguments &args, const gaitlab::Learner &learner,
+                 const FailureState &failure);
 
 int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err);
 int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err);

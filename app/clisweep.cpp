@@ -1,9 +1,10 @@
-// gaitlab-cli sweep: a CSV row per (dphi, seed) on stdout, then a summary per dphi as
+// gaitlab-cli sweep: a CSV row per (dphi, theta, seed) on stdout, then a summary per gait as
 // trailing '#' comment lines (so the whole output still loads as CSV with comment='#');
 // progress on stderr.
 
 #include <QLocale>
 #include <QString>
+#include <QStringList>
 
 #include <chrono>
 #include <mutex>
@@ -22,6 +23,16 @@ QString number(double value)
     return QString::number(value, 'g', QLocale::FloatingPointShortest);
 }
 
+// "2+5", or "none".
+QString failedList(const LegMask &failed, const LegLayout &legs)
+{
+    QStringList numbers;
+    for (int leg = 0; leg < legs.count(); ++leg)
+        if (failed[leg])
+            numbers << QString::number(leg + 1);
+    return numbers.isEmpty() ? QStringLiteral("none") : numbers.join('+');
+}
+
 } // namespace
 
 int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err)
@@ -29,7 +40,11 @@ int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err)
     SweepSpec spec;
     spec.method = args.method;
     spec.settings = args.settings;
+    spec.legs = args.legs;
     spec.dphis = GaitSweep::dphiValues(args.dphiFrom, args.dphiTo, args.dphiStep);
+    spec.thetas = GaitSweep::dphiValues(args.thetaFrom, args.thetaTo, args.thetaStep);
+    spec.failed = args.failedLegs;
+    spec.failAt = args.failAt;
     spec.seedFrom = args.seedFrom;
     spec.seedTo = args.seedTo;
     spec.iterations = args.iterations;
@@ -38,6 +53,11 @@ int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err)
     spec.threads = args.threads;
     for (double dphi : spec.dphis)
         if (const auto error = validateDphi(dphi)) {
+            err << "error: " << QString::fromStdString(*error) << "\n";
+            return CliBadArguments;
+        }
+    for (double theta : spec.thetas)
+        if (const auto error = validateTheta(theta)) {
             err << "error: " << QString::fromStdString(*error) << "\n";
             return CliBadArguments;
         }
@@ -62,21 +82,24 @@ int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err)
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    out << "dphi,seed,correct,mirrored,gait_error,converged_iteration,amplitude,"
+    out << "dphi,theta,seed,correct,mirrored,gait_error,converged_iteration,amplitude,"
            "gait_error_mirrored,diverged\n";
     for (const SweepRow &row : rows)
-        out << number(row.dphi) << "," << row.seed << "," << (row.correct ? 1 : 0) << ","
-            << (row.mirrored ? 1 : 0) << "," << number(row.gaitError) << ","
-            << row.convergedIteration << "," << number(row.amplitude) << ","
-            << number(row.mirroredError) << "," << (row.diverged ? 1 : 0) << "\n";
+        out << number(row.dphi) << "," << number(row.theta) << "," << row.seed << ","
+            << (row.correct ? 1 : 0) << "," << (row.mirrored ? 1 : 0) << ","
+            << number(row.gaitError) << "," << row.convergedIteration << ","
+            << number(row.amplitude) << "," << number(row.mirroredError) << ","
+            << (row.diverged ? 1 : 0) << "\n";
 
-    out << "# method=" << methodName(spec.method) << " iterations=" << spec.iterations
-        << " checkpoint_every=" << spec.checkEvery << " threads=" << spec.threads
-        << " instances=" << rows.size() << " seconds=" << seconds << "\n";
-    out << "# dphi,seeds,correct,mirrored,success_rate,median_converged_iteration\n";
+    out << "# method=" << methodName(spec.method) << " legs=" << spec.legs.count()
+        << " failed_legs=" << failedList(spec.failed, spec.legs)
+        << " iterations=" << spec.iterations << " checkpoint_every=" << spec.checkEvery
+        << " threads=" << spec.threads << " instances=" << rows.size() << " seconds=" << seconds
+        << "\n";
+    out << "# dphi,theta,seeds,correct,mirrored,success_rate,median_converged_iteration\n";
     for (const SweepSummary &summary : GaitSweep::summarize(rows))
-        out << "# " << number(summary.dphi) << "," << summary.seeds << "," << summary.correct << ","
-            << summary.mirrored << "," << number(summary.successRate) << ","
-            << summary.medianConvergedIteration << "\n";
+        out << "# " << number(summary.dphi) << "," << number(summary.theta) << "," << summary.seeds
+            << "," << summary.correct << "," << summary.mirrored << ","
+            << number(summary.successRate) << "," << summary.medianConvergedIteration << "\n";
     return CliOk;
 }

@@ -15,10 +15,10 @@ using namespace gaitlab;
 
 namespace {
 
-QString traceHeader()
+QString traceHeader(int legCount)
 {
     QString header = QStringLiteral("iteration,time,x,y,heading,vx,vy,omega,margin,stable");
-    for (int leg = 1; leg <= kLegCount; ++leg)
+    for (int leg = 1; leg <= legCount; ++leg)
         header += QStringLiteral(",foot%1_x,foot%1_y,foot%1_stance").arg(leg);
     return header;
 }
@@ -38,7 +38,7 @@ QString traceRow(const HexapodWorld &world)
                     number(world.trunkAngularVelocity()),
                     number(world.stabilityMargin()),
                     world.staticallyStable() ? QStringLiteral("1") : QStringLiteral("0")};
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < world.legCount(); ++leg) {
         const Point2 foot = world.footPosition(leg);
         row << number(foot.x) << number(foot.y)
             << (world.inStance(leg) ? QStringLiteral("1") : QStringLiteral("0"));
@@ -46,12 +46,13 @@ QString traceRow(const HexapodWorld &world)
     return row.join(',');
 }
 
-QJsonObject walkReport(const CliArguments &args, const Learner &learner, const HexapodWalk &walk)
+QJsonObject walkReport(const CliArguments &args, const Learner &learner, const HexapodWalk &walk,
+                       const FailureState &failure)
 {
     const HexapodReport &r = walk.report();
     const HexapodConfig &config = walk.world().config();
     QJsonArray steps, stance, disabled, neverDown;
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < walk.world().legCount(); ++leg) {
         steps.append(static_cast<qint64>(r.steps[leg]));
         stance.append(r.stanceFraction[leg]);
         if (config.disabled[leg])
@@ -81,6 +82,10 @@ QJsonObject walkReport(const CliArguments &args, const Learner &learner, const H
                        {"stance_fraction", stance},
                        {"disabled_legs", disabled},
                        {"legs_never_down", neverDown}};
+    addBodyJson(report, args, learner, failure);
+    const GaitMeasurement gait = learner.measureGait();
+    report["gait_error"] = gait.gaitError;
+    report["correct"] = gait.correct;
     if (const auto &divergence = learner.divergence())
         report["diverged"] = divergenceJson(*divergence);
     return report;
@@ -90,14 +95,15 @@ QJsonObject walkReport(const CliArguments &args, const Learner &learner, const H
 
 int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
 {
-    HexapodConfig config;
+    HexapodConfig config = HexapodConfig::forLegs(args.legs);
     if (args.stepLength != 0.0)
         config.stepLength = args.stepLength;
     for (const QString &text : args.disabledLegs) {
         bool ok = false;
         const int leg = text.toInt(&ok);
-        if (!ok || leg < 1 || leg > kLegCount) {
-            err << "error: --disable-leg '" << text << "' must be a leg number 1-6\n";
+        if (!ok || leg < 1 || leg > args.legs.count()) {
+            err << "error: --disable-leg '" << text << "' must be a leg number 1-"
+                << args.legs.count() << "\n";
             return CliBadArguments;
         }
         config.disabled[leg - 1] = true;
@@ -114,16 +120,30 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
         return CliBadArguments;
     }
 
-    Learner learner(args.method, args.settings, args.dphi, args.seed);
+    Learner learner(args.method, args.settings, args.legs, gaitOf(args), args.seed);
+    FailureState failure;
+    // Legs that fail while learning are lifted from the start of the walk, the feet already
+    // where the adaptation put them.
+    stepWithFailure(learner, config, args, args.iterations, failure, err);
     HexapodWalk walk(config, args.idealPhases);
     CsvTrace trace(args.tracePath);
-    if (!trace.open(traceHeader(), err))
+    if (!trace.open(traceHeader(walk.world().legCount()), err))
         return CliBadArguments;
     trace.write(traceRow(walk.world()));
 
-    learner.step(args.iterations);
     const auto total = static_cast<std::int64_t>(walkIterations);
     for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
+        // A leg that fails during the walk lifts at once; its neighbours move over on their
+        // next swing.
+        if (!failure.applied && args.failedLegs.any() && learner.iteration() >= args.failAt) {
+            HexapodConfig adapted = walk.world().config();
+            stepWithFailure(learner, adapted, args, learner.iteration(), failure, err);
+            for (int leg = 0; leg < walk.world().legCount(); ++leg) {
+                if (adapted.disabled[leg])
+                    walk.world().setLegEnabled(leg, false);
+                walk.world().setFootShift(leg, adapted.footShift[leg]);
+            }
+        }
         if (!walk.step(learner))
             break;
         if (trace.enabled() && walk.world().iteration() % args.every == 0)
@@ -131,7 +151,7 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
     }
     if (!trace.commit(err))
         return CliInternalError;
-    out << QJsonDocument(walkReport(args, learner, walk)).toJson(QJsonDocument::Indented);
+    out << QJsonDocument(walkReport(args, learner, walk, failure)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)
             << " became non-finite at iteration " << divergence->iteration

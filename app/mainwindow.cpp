@@ -380,7 +380,7 @@ bool MainWindow::exportTraces(const QString &path, QString *error)
         return false;
     }
     const auto &trace = m_simulation->trace();
-    file.write(QByteArray::fromStdString(stateCsvHeader()));
+    file.write(QByteArray::fromStdString(stateCsvHeader(m_simulation->legs().count())));
     file.write("\n");
     for (std::size_t i = 0; i < trace.size(); ++i) {
         file.write(QByteArray::fromStdString(stateCsvRow(trace.at(i))));

@@ -1,41 +1,65 @@
-# The learners and the hexapod: Eigen and Box2D only, no Qt.
+# The learners and the robot: Eigen and Box2D only, no Qt. One folder per part:
+#   math/     the CPG and the shared functions; nothing here knows about legs
+#   body/     the leg layout and the gait family: the only place that knows the topology
+#   engine/   the batch engine (lanes, blocks, threads) and the two learners' kernels
+#   readout/  gait measurement, sweeps, traces
+#   robot/    the Box2D robot, its gait driver and the stable-gait search (the Box2D user)
+# and at the top the facade the views and the CLI use: Learner, LearnerState, Settings.
 add_library(gaitlab_core STATIC
-    batchrunner.cpp batchrunner.h
-    circular.h
-    cycleweights.cpp
-    fastexp.h
-    gaitdriver.cpp gaitdriver.h
-    gaitprobe.cpp gaitprobe.h
-    gaitreadout.cpp gaitreadout.h
-    gaitsweep.cpp gaitsweep.h
-    hexapoddraw.h
-    hexapodwalk.cpp hexapodwalk.h
-    hexapodworld.cpp hexapodworld.h
-    lanebuffer.h
     learner.cpp learner.h
-    learnerbatch.cpp learnerbatch.h
     learnerstate.h
-    legs.cpp legs.h
-    matsuoka.cpp matsuoka.h
-    perioddetector.cpp perioddetector.h
-    phaseestimator.h
-    phaselearnerbatch.cpp phaselearnerbatch.h
-    phaseweights.cpp
-    seededrandom.h
     settings.cpp settings.h
-    specialnorm.cpp specialnorm.h
-    specialnormlearnerbatch.cpp specialnormlearnerbatch.h
-    statecsv.cpp statecsv.h
-    supportpolygon.cpp supportpolygon.h
-    trainingsignal.cpp
-    vicinity.h
+    math/circular.h
+    math/constants.h
+    math/fastexp.h
+    math/lanekernel.h
+    math/matsuoka.cpp math/matsuoka.h
+    math/seededrandom.h
+    math/specialnorm.cpp math/specialnorm.h
+    math/vicinity.h
+    body/gaitspec.cpp body/gaitspec.h
+    body/leglayout.cpp body/leglayout.h
+    engine/batchrunner.cpp engine/batchrunner.h
+    engine/lanebuffer.h
+    engine/learnerbatch.cpp engine/learnerbatch.h
+    engine/plm/cycleweights.cpp
+    engine/plm/phaseestimator.h
+    engine/plm/phaselearnerbatch.cpp engine/plm/phaselearnerbatch.h
+    engine/plm/phaseweights.cpp
+    engine/plm/trainingsignal.cpp
+    engine/snm/specialnormlearnerbatch.cpp engine/snm/specialnormlearnerbatch.h
+    readout/gaitprobe.cpp readout/gaitprobe.h
+    readout/gaitreadout.cpp readout/gaitreadout.h
+    readout/gaitsweep.cpp readout/gaitsweep.h
+    readout/perioddetector.cpp readout/perioddetector.h
+    readout/statecsv.cpp readout/statecsv.h
+    robot/gaitadaptation.cpp robot/gaitadaptation.h
+    robot/gaitdriver.cpp robot/gaitdriver.h
+    robot/hexapoddraw.h
+    robot/hexapodwalk.cpp robot/hexapodwalk.h
+    robot/hexapodworld.cpp robot/hexapodworld.h
+    robot/supportpolygon.cpp robot/supportpolygon.h
 )
-target_include_directories(gaitlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitlab_core PUBLIC Eigen3::Eigen box2d::box2d)
+target_include_directories(gaitlab_core PUBLIC
+    ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/math
+    ${CMAKE_CURRENT_SOURCE_DIR}/body
+    ${CMAKE_CURRENT_SOURCE_DIR}/engine
+    ${CMAKE_CURRENT_SOURCE_DIR}/engine/plm
+    ${CMAKE_CURRENT_SOURCE_DIR}/engine/snm
+    ${CMAKE_CURRENT_SOURCE_DIR}/readout
+    ${CMAKE_CURRENT_SOURCE_DIR}/robot
+)
+target_link_libraries(gaitlab_core PUBLIC Eigen3::Eigen)
+# Box2D stays inside robot/: its headers name only forward-declared b2 types.
+target_link_libraries(gaitlab_core PRIVATE box2d::box2d)
 find_package(Threads REQUIRED)
 target_link_libraries(gaitlab_core PUBLIC Threads::Threads)
-# The same bits everywhere: no fused multiply-add contraction, no fast-math.
-target_compile_options(gaitlab_core PRIVATE -Wall -Wextra -ffp-contract=off)
+# The same bits everywhere: no fused multiply-add contraction, no fast-math. PUBLIC: the
+# inline kernels (clip, the circular difference, deterministicExp) are compiled by every
+# target that includes them.
+target_compile_options(gaitlab_core PUBLIC -ffp-contract=off)
+target_compile_options(gaitlab_core PRIVATE -Wall -Wextra)
 # The lane kernels are built for x86-64-v4 (AVX-512), x86-64-v3 (AVX2) and the baseline, and
 # the loader picks the best the CPU has (GCC target_clones, see GAITLAB_LANE_KERNEL). Without
 # contraction every variant computes the same IEEE operations, so this changes speed only,

@@ -5,14 +5,26 @@
 
 namespace gaitlab {
 
-Learner::Learner(Method method, const Settings &settings, double dphi, std::uint64_t seed)
+namespace {
+
+std::optional<std::string> validateGait(const GaitSpec &gait)
+{
+    if (auto error = validateDphi(gait.dphi))
+        return error;
+    return validateTheta(gait.theta);
+}
+
+} // namespace
+
+Learner::Learner(Method method, const Settings &settings, const LegLayout &legs,
+                 const GaitSpec &gait, std::uint64_t seed)
     : m_seed(seed)
 {
     if (const auto error = validate(settings))
         throw std::invalid_argument(*error);
-    if (const auto error = validateDphi(dphi))
+    if (const auto error = validateGait(gait))
         throw std::invalid_argument(*error);
-    m_batch = LearnerBatch::create(method, 1, settings, dphi);
+    m_batch = LearnerBatch::create(method, 1, settings, legs, gait);
     reset(seed);
 }
 
@@ -30,6 +42,26 @@ std::optional<std::string> Learner::setDphi(double dphi)
     if (auto error = validateDphi(dphi))
         return error;
     m_batch->setDphi(dphi);
+    return std::nullopt;
+}
+
+std::optional<std::string> Learner::setGait(const GaitSpec &gait)
+{
+    if (auto error = validateGait(gait))
+        return error;
+    m_batch->setGait(gait);
+    return std::nullopt;
+}
+
+std::optional<std::string> Learner::setFailedLegs(const LegMask &failed)
+{
+    if ((failed & ~legs().all()).any())
+        return std::string("a failed leg must be a leg of the ") + legs().bodyName() + " (1-" +
+               std::to_string(legs().count()) + ")";
+    if (failed == legs().all())
+        return std::string("at least one leg must keep working");
+    m_batch->setFailedLegs(failed);
+    m_stateDirty = true;
     return std::nullopt;
 }
 
@@ -76,7 +108,8 @@ double Learner::learnedPeriod() const
 
 GaitMeasurement Learner::measureGait() const
 {
-    return gaitlab::measureGait(m_batch->cpgState(0), m_batch->legWeights(0), settings(), dphi());
+    return gaitlab::measureGait(m_batch->cpgState(0), m_batch->legWeights(0), settings(), legs(),
+                                gait(), failedLegs());
 }
 
 void Learner::perturbCpg(const Vec4 &kick)
@@ -96,6 +129,11 @@ std::optional<std::string> Learner::restore(const LearnerState &state)
                 return false;
         return true;
     };
+    if (state.legCount != legs().count())
+        return "the state is of a body with " + std::to_string(state.legCount) +
+               " legs, the learner's has " + std::to_string(legs().count());
+    if ((state.failed & ~legs().all()).any() || state.failed == legs().all())
+        return std::string("the state's failed legs do not fit the body");
     bool ok = finite(state.y) && finite(state.eps) && finite(state.m) && finite(state.wSig) &&
               std::isfinite(state.epsSig) && std::isfinite(state.s) && std::isfinite(state.sPrev) &&
               std::isfinite(state.sPrev2) && std::isfinite(state.p) && std::isfinite(state.a) &&
@@ -104,6 +142,7 @@ std::optional<std::string> Learner::restore(const LearnerState &state)
         ok = ok && finite(w);
     if (!ok)
         return std::string("the state holds a non-finite or negative value");
+    m_batch->setFailedLegs(state.failed);
     m_batch->setInstanceState(0, state);
     m_period.reset();
     m_stateDirty = true;

@@ -11,22 +11,35 @@
 
 namespace gaitlab {
 
-// One CPG with one learner, the object a view or the CLI drives: validated settings and
-// dphi that can change between steps, the state after each step, the measured CPG period,
-// and a divergence report. Internally a LearnerBatch of one instance.
+// One CPG with one learner, the object a view or the CLI drives: validated settings, gait
+// and failed legs that can change between steps, the state after each step, the measured CPG
+// period, and a divergence report. Internally a LearnerBatch of one instance.
 class Learner
 {
 public:
-    Learner(Method method, const Settings &settings, double dphi, std::uint64_t seed);
+    // Throws std::invalid_argument for settings or a gait that validation refuses.
+    Learner(Method method, const Settings &settings, const LegLayout &legs, const GaitSpec &gait,
+            std::uint64_t seed);
+    // Six legs, theta = pi: the thesis.
+    Learner(Method method, const Settings &settings, double dphi, std::uint64_t seed)
+        : Learner(method, settings, LegLayout::hexapod(), GaitSpec{dphi, kPi}, seed)
+    {}
 
     Method method() const { return m_batch->method(); }
     const Settings &settings() const { return m_batch->settings(); }
+    const LegLayout &legs() const { return m_batch->legs(); }
+    const GaitSpec &gait() const { return m_batch->gait(); }
     double dphi() const { return m_batch->dphi(); }
+    const LegMask &failedLegs() const { return m_batch->failedLegs(); }
     std::uint64_t seed() const { return m_seed; }
 
     // Refused input changes nothing and returns the reason.
     std::optional<std::string> setSettings(const Settings &settings);
     std::optional<std::string> setDphi(double dphi);
+    std::optional<std::string> setGait(const GaitSpec &gait);
+    // Fails or restores legs without a reset (SPEC §12); refused when it names a leg outside
+    // the body or leaves no leg.
+    std::optional<std::string> setFailedLegs(const LegMask &failed);
 
     void reset(std::uint64_t seed);
     void reset() { reset(m_seed); }

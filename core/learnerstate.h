@@ -4,12 +4,11 @@
 #include <cstdint>
 #include <string>
 
-#include "legs.h"
+#include "constants.h"
+#include "leglayout.h"
 #include "settings.h"
 
 namespace gaitlab {
-
-using Vec4 = std::array<double, kCpgDim>;
 
 // Everything a view or a session file needs to know about one learner after a step. Plain
 // data: reading it copies nothing the learner keeps as history.
@@ -19,11 +18,15 @@ struct LearnerState
     std::int64_t iteration = 0;
     double time = 0.0;
     double eta = 0.0;
+    // The body: legs [0, legCount) of the arrays below are used; a failed leg's weights are
+    // frozen and its pulse is 0 (SPEC §12).
+    int legCount = 6;
+    LegMask failed;
     Vec4 y{};
-    std::array<Vec4, kLegCount> w{};
-    std::array<double, kLegCount> eps{};    // SNM: vicinity radius of each w_i
-    std::array<double, kLegCount> m{};      // PLM: weights within the phase
-    std::array<double, kLegCount> pulses{}; // output pulses exp(-eps_out |y - w_i|^2)
+    std::array<Vec4, kMaxLegs> w{};
+    std::array<double, kMaxLegs> eps{};    // SNM: vicinity radius of each w_i
+    std::array<double, kMaxLegs> m{};      // PLM: weights within the phase
+    std::array<double, kMaxLegs> pulses{}; // output pulses exp(-eps_out |y - w_i|^2)
     // PLM training signal and phase learner.
     Vec4 wSig{};
     double epsSig = 0.0;

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "legs.h"
+#include "constants.h"
 
 namespace gaitlab {
 

@@ -6,6 +6,10 @@
 #include <QPen>
 #include <QValueAxis>
 
+#include <array>
+
+#include "leglayout.h"
+
 // The shared look of the Qt Charts views: no animations, no OpenGL, antialiased, compact.
 class ChartStyle
 {
@@ -80,5 +84,21 @@ public:
         QPen p(color, width, style);
         p.setCosmetic(true);
         return p;
+    }
+
+    // Shows one series per leg of the body, named by name(leg), and hides the rest: views
+    // keep a series for every leg a body can have and follow the body they are shown.
+    template <typename Series, typename Name>
+    static void showLegs(const std::array<Series *, gaitlab::kMaxLegs> &series,
+                         const gaitlab::LegLayout &legs, Name name)
+    {
+        for (int leg = 0; leg < gaitlab::kMaxLegs; ++leg) {
+            const bool shown = leg < legs.count();
+            if (series[leg]->isVisible() != shown)
+                series[leg]->setVisible(shown);
+            const QString text = shown ? name(leg) : QString();
+            if (shown && series[leg]->name() != text)
+                series[leg]->setName(text);
+        }
     }
 };

@@ -18,9 +18,6 @@ constexpr double kBottom = 22.0;
 constexpr double kRight = 10.0;
 constexpr double kFallbackPeriod = 2.216; // SPEC §2, before the CPG period is measured
 
-// Rows top to bottom in the thesis's order of Fig. 3: leg 1 to leg 6.
-constexpr int kRowOf[kLegCount] = {0, 1, 2, 3, 4, 5};
-
 } // namespace
 
 GaitDiagram::GaitDiagram(QWidget *parent) : QWidget(parent)
@@ -51,8 +48,10 @@ QRectF GaitDiagram::plotRect() const
 QRectF GaitDiagram::rowRect(int leg) const
 {
     const QRectF plot = plotRect();
-    const double h = plot.height() / kLegCount;
-    return QRectF(plot.left(), plot.top() + kRowOf[leg] * h, plot.width(), h);
+    // Rows top to bottom in the thesis's order of Fig. 3: leg 1 first.
+    const int rows = m_simulation ? m_simulation->legs().count() : LegLayout::hexapod().count();
+    const double h = plot.height() / rows;
+    return QRectF(plot.left(), plot.top() + leg * h, plot.width(), h);
 }
 
 double GaitDiagram::windowLength() const
@@ -114,12 +113,13 @@ void GaitDiagram::paintEvent(QPaintEvent *)
         }
     }
 
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegLayout legs = m_simulation ? m_simulation->legs() : LegLayout::hexapod();
+    for (int leg = 0; leg < legs.count(); ++leg) {
         const QRectF row = rowRect(leg);
         painter.setPen(QColor(0x33, 0x33, 0x33));
-        painter.drawText(QRectF(4, row.top(), kLeft - 8, row.height()),
-                         Qt::AlignRight | Qt::AlignVCenter,
-                         QStringLiteral("%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(leg)));
+        painter.drawText(
+            QRectF(4, row.top(), kLeft - 8, row.height()), Qt::AlignRight | Qt::AlignVCenter,
+            QStringLiteral("%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(legs, leg)));
         // Stance: a thin baseline; swing: a bar.
         painter.setPen(QPen(QColor(0xd0, 0xd0, 0xd0), 1.0));
         painter.drawLine(QPointF(plot.left(), row.center().y()),

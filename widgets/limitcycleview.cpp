@@ -46,7 +46,7 @@ LimitCycleView::LimitCycleView(QWidget *parent)
     m_trajectory->setName(tr("y(t), last cycles"));
     m_trajectory->setPen(ChartStyle::pen(QColor(0x9a, 0xa0, 0xa6), 1.3));
     chart->addSeries(m_trajectory);
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
         auto *trail = new QLineSeries;
         QColor faded = LegPalette::color(leg);
         faded.setAlphaF(0.55);
@@ -54,9 +54,8 @@ LimitCycleView::LimitCycleView(QWidget *parent)
         chart->addSeries(trail);
         m_trails[leg] = trail;
     }
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
         auto *weight = new QScatterSeries;
-        weight->setName(QStringLiteral("w%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(leg)));
         weight->setMarkerShape(QScatterSeries::MarkerShapeCircle);
         weight->setMarkerSize(13.0);
         weight->setColor(LegPalette::color(leg));
@@ -182,6 +181,11 @@ void LimitCycleView::refresh()
     if (!m_simulation)
         return;
     const Simulation &sim = *m_simulation;
+    const LegLayout &legs = sim.legs();
+    ChartStyle::showLegs(m_trails, legs, [](int) { return QString(); });
+    ChartStyle::showLegs(m_weights, legs, [&legs](int leg) {
+        return QStringLiteral("w%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(legs, leg));
+    });
     const LearnerState &state = sim.state();
     if (m_projection == Principal)
         updatePrincipalAxes();
@@ -216,7 +220,7 @@ void LimitCycleView::refresh()
     const auto &trails = sim.trails();
     const std::size_t trailStart =
         trails.size() > std::size_t(kTrailSamples) ? trails.size() - kTrailSamples : 0;
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < legs.count(); ++leg) {
         QList<QPointF> trail;
         trail.reserve(int(trails.size() - trailStart) + 1);
         for (std::size_t i = trailStart; i < trails.size(); ++i)

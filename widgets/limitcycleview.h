@@ -72,8 +72,8 @@ private:
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;
     QLineSeries *m_trajectory = nullptr;
-    std::array<QLineSeries *, gaitlab::kLegCount> m_trails{};
-    std::array<QScatterSeries *, gaitlab::kLegCount> m_weights{};
+    std::array<QLineSeries *, gaitlab::kMaxLegs> m_trails{};
+    std::array<QScatterSeries *, gaitlab::kMaxLegs> m_weights{};
     QScatterSeries *m_signalWeight = nullptr;
     QScatterSeries *m_current = nullptr;
 };

@@ -50,7 +50,7 @@ MetricsPanel::MetricsPanel(QWidget *parent) : QWidget(parent)
     addRow(tr("Unstable time"), tr("Share of robot time statically unstable"));
     addRow(tr("Heading drift"), QString());
 
-    m_legs = new QTableWidget(kLegCount, 5, this);
+    m_legs = new QTableWidget(kMaxLegs, 5, this);
     m_legs->setHorizontalHeaderLabels(
         {tr("leg"), tr("phase"), tr("target"), tr("error"), tr("ampl.")});
     m_legs->verticalHeader()->hide();
@@ -60,21 +60,32 @@ MetricsPanel::MetricsPanel(QWidget *parent) : QWidget(parent)
     m_legs->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_legs->verticalHeader()->setDefaultSectionSize(QFontMetrics(font()).height() + 6);
     m_legs->setToolTip(tr("Measured gait: phases relative to leg 4, in radians"));
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
         for (int c = 0; c < 5; ++c) {
             auto *item = new QTableWidgetItem;
             item->setTextAlignment(c == 0 ? (Qt::AlignLeft | Qt::AlignVCenter)
                                           : (Qt::AlignRight | Qt::AlignVCenter));
             m_legs->setItem(leg, c, item);
         }
-        m_legs->item(leg, 0)->setText(QStringLiteral("● %1").arg(LegPalette::shortLabel(leg)));
         m_legs->item(leg, 0)->setForeground(LegPalette::color(leg));
     }
-    m_legs->setMinimumHeight(m_legs->horizontalHeader()->sizeHint().height() +
-                             kLegCount * m_legs->verticalHeader()->defaultSectionSize() + 4);
+    showLegs(LegLayout::hexapod());
     m_legs->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     layout->addWidget(m_legs);
     layout->addStretch(1);
+}
+
+void MetricsPanel::showLegs(const LegLayout &legs)
+{
+    m_shownLegs = legs;
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
+        m_legs->setRowHidden(leg, leg >= legs.count());
+        if (leg < legs.count())
+            m_legs->item(leg, 0)->setText(
+                QStringLiteral("● %1").arg(LegPalette::shortLabel(legs, leg)));
+    }
+    m_legs->setMinimumHeight(m_legs->horizontalHeader()->sizeHint().height() +
+                             legs.count() * m_legs->verticalHeader()->defaultSectionSize() + 4);
 }
 
 QLabel *MetricsPanel::addRow(const QString &name, const QString &tip)
@@ -174,7 +185,9 @@ void MetricsPanel::refresh()
     set(12, tr("%1 %").arg(number(100.0 * report.unstableFraction, 1)));
     set(13, tr("%1°").arg(number(report.headingDriftDeg, 1)));
 
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    if (m_shownLegs != sim.legs())
+        showLegs(sim.legs());
+    for (int leg = 0; leg < m_shownLegs.count(); ++leg) {
         m_legs->item(leg, 1)->setText(gait.valid ? number(gait.phase[leg], 3)
                                                  : QStringLiteral("–"));
         m_legs->item(leg, 2)->setText(number(gait.target[leg], 3));

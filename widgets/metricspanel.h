@@ -4,6 +4,8 @@
 #include <QPointer>
 #include <QWidget>
 
+#include "leglayout.h"
+
 class QLabel;
 class QTableWidget;
 class Simulation;
@@ -25,6 +27,9 @@ public:
     QTableWidget *legTable() const { return m_legs; }
 
 private:
+    // One table row per leg of the body, the rest hidden.
+    void showLegs(const gaitlab::LegLayout &legs);
+
     QLabel *addRow(const QString &name, const QString &tip);
 
     QPointer<Simulation> m_simulation;
@@ -32,4 +37,5 @@ private:
     QWidget *m_form = nullptr;
     QList<QPair<QString, QLabel *>> m_values;
     QTableWidget *m_legs = nullptr;
+    gaitlab::LegLayout m_shownLegs = gaitlab::LegLayout::hexapod();
 };

@@ -20,7 +20,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "legs.h"
+#include "leglayout.h"
 #include "settings.h"
 #include "simulation.h"
 

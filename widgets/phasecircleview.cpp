@@ -29,11 +29,11 @@ QPointF polar(QPointF centre, double radius, double angle)
 
 // Radial offsets so that markers at (nearly) the same angle stack outwards instead of
 // hiding each other, as the thesis's multi-coloured dots do.
-std::array<int, kLegCount> stacking(const std::array<double, kLegCount> &angles, double radius,
-                                    double spacing)
+std::array<int, kMaxLegs> stacking(const std::array<double, kMaxLegs> &angles, int count,
+                                   double radius, double spacing)
 {
-    std::array<int, kLegCount> level{};
-    for (int i = 0; i < kLegCount; ++i)
+    std::array<int, kMaxLegs> level{};
+    for (int i = 0; i < count; ++i)
         for (int j = 0; j < i; ++j)
             if (std::abs(circularDifference(wrapTwoPi(angles[i]) - wrapTwoPi(angles[j]))) * radius <
                     spacing &&
@@ -120,22 +120,25 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
     }
 
     // The dots: PLM m_i; SNM the measured phases relative to leg 4 (leg 4 at 0).
-    std::array<double, kLegCount> dots{};
-    std::array<double, kLegCount> targets{};
-    const std::array<double, kLegCount> phi = targetPhases(sim.dphi());
-    const double anchor = plm ? state.m[kReferenceLeg] : 0.0;
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegLayout &legs = sim.legs();
+    const int count = legs.count();
+    const int reference = std::max(0, legs.reference(state.failed));
+    std::array<double, kMaxLegs> dots{};
+    std::array<double, kMaxLegs> targets{};
+    const std::array<double, kMaxLegs> phi = targetPhases(legs, sim.gaitSpec());
+    const double anchor = plm ? state.m[reference] : 0.0;
+    for (int leg = 0; leg < count; ++leg) {
         dots[leg] = plm ? state.m[leg] : gait.phase[leg];
-        targets[leg] = wrapTwoPi(anchor + phi[leg] - phi[kReferenceLeg]);
+        targets[leg] = wrapTwoPi(anchor + phi[leg] - phi[reference]);
     }
     const bool haveDots = plm || gait.valid;
     const double spacing = kSpacing;
-    const auto dotLevel = stacking(dots, radius, spacing);
-    const auto targetLevel = stacking(targets, radius, spacing);
+    const auto dotLevel = stacking(dots, count, radius, spacing);
+    const auto targetLevel = stacking(targets, count, radius, spacing);
 
     // Error arcs from target to dot, just inside the circle.
     if (haveDots) {
-        for (int leg = 0; leg < kLegCount; ++leg) {
+        for (int leg = 0; leg < count; ++leg) {
             const double from = targets[leg];
             const double delta = circularDifference(wrapTwoPi(dots[leg]) - from);
             const double r = radius - 2.5 * kDotRadius - 3.0 * leg;
@@ -148,7 +151,7 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
     }
 
     // Target rings.
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < count; ++leg) {
         const QPointF at = polar(centre, radius + targetLevel[leg] * spacing, targets[leg]);
         painter.setPen(QPen(LegPalette::color(leg), 2.0));
         painter.setBrush(Qt::NoBrush);
@@ -169,7 +172,7 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
 
     // Dots.
     if (haveDots) {
-        for (int leg = 0; leg < kLegCount; ++leg) {
+        for (int leg = 0; leg < count; ++leg) {
             const QPointF at = polar(centre, radius + dotLevel[leg] * spacing, dots[leg]);
             painter.setPen(QPen(Qt::white, 1.0));
             painter.setBrush(LegPalette::color(leg));
@@ -187,7 +190,7 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
                                  : QPointF(10, circleArea().bottom() + 4);
     const double line = 15.0;
     painter.setFont(font());
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < count; ++leg) {
         const QPointF at = origin + QPointF(0, leg * line);
         painter.setPen(Qt::NoPen);
         painter.setBrush(LegPalette::color(leg));
@@ -200,9 +203,9 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
                                   : QStringLiteral("–");
         painter.drawText(QRectF(at.x() + 14, at.y(), kLegendWidth - 18, line),
                          Qt::AlignLeft | Qt::AlignVCenter,
-                         QStringLiteral("%1  %2").arg(LegPalette::shortLabel(leg), error));
+                         QStringLiteral("%1  %2").arg(LegPalette::shortLabel(legs, leg), error));
     }
-    const QPointF summary = origin + QPointF(0, kLegCount * line + 6);
+    const QPointF summary = origin + QPointF(0, count * line + 6);
     if (gait.valid && legendRight) {
         const QString verdict = gait.correct    ? tr("correct")
                                 : gait.mirrored ? tr("mirrored")

@@ -64,9 +64,8 @@ PulseChart::PulseChart(QWidget *parent)
     m_signal->setName(tr("ŝ(t)"));
     m_signal->setPen(ChartStyle::pen(QColor(0xb0, 0xb0, 0xb0), 3.0));
     chart->addSeries(m_signal);
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
         auto *pulse = new QLineSeries;
-        pulse->setName(QStringLiteral("p%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(leg)));
         pulse->setPen(ChartStyle::pen(LegPalette::color(leg), 1.8));
         chart->addSeries(pulse);
         m_pulses[leg] = pulse;
@@ -99,6 +98,10 @@ void PulseChart::refresh()
     if (!m_simulation)
         return;
     const Simulation &sim = *m_simulation;
+    const LegLayout &legs = sim.legs();
+    ChartStyle::showLegs(m_pulses, legs, [&legs](int leg) {
+        return QStringLiteral("p%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(legs, leg));
+    });
     const auto &trace = sim.trace();
     const double now = sim.state().time;
     const double from = now - m_window;
@@ -114,7 +117,7 @@ void PulseChart::refresh()
     // Two points per pixel of the plot, and never fewer than 1000: the plot area is empty until
     // the view is first shown.
     const int maxPoints = std::max(1000, 2 * int(chart()->plotArea().width()));
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < legs.count(); ++leg)
         m_pulses[leg]->replace(
             decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));
     const bool plm = sim.method() == Method::Plm;

@@ -5,7 +5,7 @@
 #include <QChartView>
 #include <QPointer>
 
-#include "legs.h"
+#include "leglayout.h"
 
 class QLineSeries;
 class QValueAxis;
@@ -40,7 +40,7 @@ private:
     double m_window = 10.0;
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;
-    std::array<QLineSeries *, gaitlab::kLegCount> m_pulses{};
+    std::array<QLineSeries *, gaitlab::kMaxLegs> m_pulses{};
     QLineSeries *m_signal = nullptr;
     QLineSeries *m_phase = nullptr;
 };

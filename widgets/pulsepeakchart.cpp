@@ -16,9 +16,8 @@ PulsePeakChart::PulsePeakChart(QWidget *parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kMaxLegs; ++leg) {
         auto *series = new QLineSeries;
-        series->setName(LegPalette::shortLabel(leg));
         series->setPen(ChartStyle::pen(LegPalette::color(leg), 1.8));
         chart->addSeries(series);
         m_peaks[leg] = series;
@@ -40,7 +39,10 @@ void PulsePeakChart::refresh()
     if (!m_simulation)
         return;
     const auto &history = m_simulation->peakHistory();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    const LegLayout &legs = m_simulation->legs();
+    ChartStyle::showLegs(m_peaks, legs,
+                         [&legs](int leg) { return LegPalette::shortLabel(legs, leg); });
+    for (int leg = 0; leg < legs.count(); ++leg) {
         QList<QPointF> points;
         points.reserve(int(history.size()));
         for (std::size_t i = 0; i < history.size(); ++i)

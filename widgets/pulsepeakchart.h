@@ -5,7 +5,7 @@
 #include <QChartView>
 #include <QPointer>
 
-#include "legs.h"
+#include "leglayout.h"
 
 class QLineSeries;
 class QValueAxis;
@@ -32,5 +32,5 @@ private:
     QPointer<Simulation> m_simulation;
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;
-    std::array<QLineSeries *, gaitlab::kLegCount> m_peaks{};
+    std::array<QLineSeries *, gaitlab::kMaxLegs> m_peaks{};
 };

@@ -231,6 +231,20 @@ public:
         return !failed();
     }
 
+    // The first `count` entries of a per-leg array.
+    bool readLegArray(const QJsonValue &value, const QString &path,
+                      std::array<double, gaitlab::kMaxLegs> *out, int count, double lo, double hi,
+                      bool openHigh)
+    {
+        if (!arrayOfSize(value, path, std::size_t(count)))
+            return false;
+        const QJsonArray array = value.toArray();
+        for (int k = 0; k < count; ++k)
+            readDouble(array.at(k), QStringLiteral("%1[%2]").arg(path).arg(k), lo, hi, openHigh,
+                       &(*out)[std::size_t(k)]);
+        return !failed();
+    }
+
     bool arrayOfSize(const QJsonValue &value, const QString &path, std::size_t n)
     {
         if (failed())
@@ -285,13 +299,19 @@ QJsonObject stateToJson(const LearnerState &state)
     o[QStringLiteral("time")] = numberValue(state.time);
     o[QStringLiteral("eta")] = numberValue(state.eta);
     o[QStringLiteral("y")] = numberArray(state.y);
+    const auto legArray = [&state](const std::array<double, gaitlab::kMaxLegs> &values) {
+        QJsonArray array;
+        for (int leg = 0; leg < state.legCount; ++leg)
+            array.append(numberValue(values[std::size_t(leg)]));
+        return array;
+    };
     QJsonArray w;
-    for (const Vec4 &wi : state.w)
-        w.append(numberArray(wi));
+    for (int leg = 0; leg < state.legCount; ++leg)
+        w.append(numberArray(state.w[std::size_t(leg)]));
     o[QStringLiteral("w")] = w;
-    o[QStringLiteral("eps")] = numberArray(state.eps);
-    o[QStringLiteral("m")] = numberArray(state.m);
-    o[QStringLiteral("pulses")] = numberArray(state.pulses);
+    o[QStringLiteral("eps")] = legArray(state.eps);
+    o[QStringLiteral("m")] = legArray(state.m);
+    o[QStringLiteral("pulses")] = legArray(state.pulses);
     o[QStringLiteral("wSig")] = numberArray(state.wSig);
     o[QStringLiteral("epsSig")] = numberValue(state.epsSig);
     o[QStringLiteral("s")] = numberValue(state.s);
@@ -329,15 +349,19 @@ bool stateFromJson(const QJsonObject &o, gaitlab::Method method, FieldReader &r,
     r.readDouble(at("time"), QStringLiteral("state.time"), 0.0, kInf, false, &state->time);
     r.readDouble(at("eta"), QStringLiteral("state.eta"), 0.0, kInf, false, &state->eta);
     r.readArray(at("y"), QStringLiteral("state.y"), &state->y, -kInf, kInf, false);
-    if (r.arrayOfSize(at("w"), QStringLiteral("state.w"), gaitlab::kLegCount)) {
+    // Format version 1 is the thesis's hexapod.
+    const int legs = gaitlab::LegLayout::hexapod().count();
+    state->legCount = legs;
+    if (r.arrayOfSize(at("w"), QStringLiteral("state.w"), std::size_t(legs))) {
         const QJsonArray w = at("w").toArray();
-        for (int leg = 0; leg < gaitlab::kLegCount; ++leg)
+        for (int leg = 0; leg < legs; ++leg)
             r.readArray(w.at(leg), QStringLiteral("state.w[%1]").arg(leg), &state->w[leg], -kInf,
                         kInf, false);
     }
-    r.readArray(at("eps"), QStringLiteral("state.eps"), &state->eps, -kInf, kInf, false);
-    r.readArray(at("m"), QStringLiteral("state.m"), &state->m, 0.0, gaitlab::kTwoPi, true);
-    r.readArray(at("pulses"), QStringLiteral("state.pulses"), &state->pulses, 0.0, 1.0, false);
+    r.readLegArray(at("eps"), QStringLiteral("state.eps"), &state->eps, legs, -kInf, kInf, false);
+    r.readLegArray(at("m"), QStringLiteral("state.m"), &state->m, legs, 0.0, gaitlab::kTwoPi, true);
+    r.readLegArray(at("pulses"), QStringLiteral("state.pulses"), &state->pulses, legs, 0.0, 1.0,
+                   false);
     r.readArray(at("wSig"), QStringLiteral("state.wSig"), &state->wSig, -kInf, kInf, false);
     r.readDouble(at("epsSig"), QStringLiteral("state.epsSig"), &state->epsSig);
     r.readDouble(at("s"), QStringLiteral("state.s"), 0.0, 1.0, false, &state->s);

@@ -7,7 +7,7 @@
 #include <QString>
 
 #include "learnerstate.h"
-#include "legs.h"
+#include "leglayout.h"
 #include "settings.h"
 
 // Everything needed to resume a piece of work: the learner's set-up and, optionally, its full

@@ -233,7 +233,7 @@ void Simulation::recordWalk()
 {
     const HexapodWorld &world = m_walk.world();
     const double now = world.time();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < legs().count(); ++leg) {
         const bool stance = world.inStance(leg);
         if (stance == m_wasStance[leg])
             continue;
@@ -276,7 +276,7 @@ void Simulation::record()
         m_trails.push(sample);
     }
     m_slow.offer(SlowSample{s.time, s.a, m_learner->cpgPeriod()});
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < legs().count(); ++leg)
         m_cyclePeaks[leg] = std::max(m_cyclePeaks[leg], s.pulses[leg]);
     const double signal = s.y[0] - s.y[1];
     if (m_previousCrossingSignal < 0.0 && signal >= 0.0) {

@@ -32,13 +32,13 @@ struct SlowSample
 struct PeakSample
 {
     double time = 0.0;
-    std::array<double, gaitlab::kLegCount> peaks{};
+    std::array<double, gaitlab::kMaxLegs> peaks{};
 };
 
 // The weights' recent positions, sampled every few iterations, for the short trails.
 struct WeightSample
 {
-    std::array<gaitlab::Vec4, gaitlab::kLegCount> w{};
+    std::array<gaitlab::Vec4, gaitlab::kMaxLegs> w{};
     gaitlab::Vec4 wSig{};
 };
 
@@ -85,6 +85,8 @@ public:
     const gaitlab::LearnerState &state() const { return m_learner->state(); }
     gaitlab::Method method() const { return m_learner->method(); }
     double dphi() const { return m_learner->dphi(); }
+    const gaitlab::LegLayout &legs() const { return m_learner->legs(); }
+    const gaitlab::GaitSpec &gaitSpec() const { return m_learner->gait(); }
     std::uint64_t seed() const { return m_learner->seed(); }
     const gaitlab::Settings &settings() const { return m_learner->settings(); }
     std::int64_t iteration() const { return m_learner->iteration(); }
@@ -169,14 +171,14 @@ private:
     RingBuffer<WeightSample> m_trails{kTrailCapacity};
     DecimatedHistory<SlowSample> m_slow{2048};
     DecimatedHistory<PeakSample> m_peaks{2048};
-    std::array<double, gaitlab::kLegCount> m_cyclePeaks{};
+    std::array<double, gaitlab::kMaxLegs> m_cyclePeaks{};
     double m_previousCrossingSignal = 0.0;
     gaitlab::HexapodWalk m_walk;
-    std::array<RingBuffer<SwingInterval>, gaitlab::kLegCount> m_swings{
+    std::array<RingBuffer<SwingInterval>, gaitlab::kMaxLegs> m_swings{
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity)};
-    std::array<bool, gaitlab::kLegCount> m_wasStance{};
+    std::array<bool, gaitlab::kMaxLegs> m_wasStance{};
     RingBuffer<gaitlab::Point2> m_centreTrail{kCentreTrailCapacity};
     bool m_walking = true;
     mutable gaitlab::GaitMeasurement m_gait;

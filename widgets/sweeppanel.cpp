@@ -21,7 +21,7 @@
 #include <QValueAxis>
 
 #include "chartstyle.h"
-#include "legs.h"
+#include "leglayout.h"
 #include "viewexporter.h"
 
 using namespace gaitlab;

@@ -12,6 +12,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 // Exact equality (==) of every quantity of the state; names the first that differs.
@@ -23,7 +26,7 @@ void expectSameState(const LearnerState &a, const LearnerState &b, const std::st
         ASSERT_EQ(a.y[k], b.y[k]) << "y" << k;
         ASSERT_EQ(a.wSig[k], b.wSig[k]) << "w_sig" << k;
     }
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         for (int k = 0; k < kCpgDim; ++k)
             ASSERT_EQ(a.w[leg][k], b.w[leg][k]) << "w" << leg << "," << k;
         ASSERT_EQ(a.eps[leg], b.eps[leg]) << "eps" << leg;

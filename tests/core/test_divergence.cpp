@@ -11,6 +11,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 template <typename Array> bool allFinite(const Array &values)
@@ -82,7 +85,7 @@ TEST_P(DivergingSettings, StopsReportsKeepsTheLastFiniteStateAndResets)
     twin.step(report.iteration);
     EXPECT_FALSE(twin.divergence().has_value());
     EXPECT_TRUE(sameBits(kept.y, twin.state().y));
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         EXPECT_TRUE(sameBits(kept.w[leg], twin.state().w[leg]));
 
     // Stepping on does nothing: the run stays paused on that state.

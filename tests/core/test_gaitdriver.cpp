@@ -7,6 +7,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 constexpr double kDt = 0.01;
@@ -34,17 +37,17 @@ TEST(GaitDriver, SwingDurationIsDphiOverTwoPiTimesPeriod)
 TEST(GaitDriver, TriggersOncePerCycleAtThePeakIgnoringSideMaxima)
 {
     GaitDriver driver;
-    const std::array<double, kLegCount> phases = targetPhases(kPi / 3);
-    std::array<std::vector<double>, kLegCount> triggerTimes;
+    const std::array<double, kMaxLegs> phases = targetPhases(LegLayout::hexapod(), {kPi / 3, kPi});
+    std::array<std::vector<double>, kMaxLegs> triggerTimes;
     for (int k = 1; k <= 2000; ++k) {
         const double t = k * kDt;
-        std::array<double, kLegCount> p{};
-        for (int leg = 0; leg < kLegCount; ++leg)
+        std::array<double, kMaxLegs> p{};
+        for (int leg = 0; leg < kSixLegs; ++leg)
             p[leg] = pulse(t, phases[leg], 0.6); // side maxima of 0.6 > 0.5
         const GaitCommand command = driver.step(p, kPeriod, kPi / 3, kDt);
         if (std::abs(t - kPeriod) > kDt)
             EXPECT_EQ(command.stanceDuration > 0.0, t > kPeriod) << t;
-        for (int leg = 0; leg < kLegCount; ++leg) {
+        for (int leg = 0; leg < kSixLegs; ++leg) {
             if (!command.swing[leg])
                 continue;
             triggerTimes[leg].push_back(t);
@@ -52,7 +55,7 @@ TEST(GaitDriver, TriggersOncePerCycleAtThePeakIgnoringSideMaxima)
             EXPECT_NEAR(command.swingTime[leg], kPeriod / 6, kDt);
         }
     }
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         ASSERT_GE(triggerTimes[leg].size(), 7u) << leg;
         for (std::size_t n = 0; n < triggerTimes[leg].size(); ++n) {
             const double t = triggerTimes[leg][n];
@@ -69,12 +72,12 @@ TEST(GaitDriver, IdealTriggersFollowTheTargetPhasesWithExactHandovers)
 {
     for (double dphi : {kPi / 3, 2 * kPi / 3, kPi}) {
         GaitDriver driver;
-        const std::array<double, kLegCount> phases = targetPhases(dphi);
-        std::array<std::int64_t, kLegCount> lastLift{};
-        std::array<std::int64_t, kLegCount> landing{};
+        const std::array<double, kMaxLegs> phases = targetPhases(LegLayout::hexapod(), {dphi, kPi});
+        std::array<std::int64_t, kMaxLegs> lastLift{};
+        std::array<std::int64_t, kMaxLegs> landing{};
         for (std::int64_t k = 1; k <= 1500; ++k) {
-            const GaitCommand command = driver.stepIdeal(kPeriod, dphi, kDt);
-            for (int leg = 0; leg < kLegCount; ++leg) {
+            const GaitCommand command = driver.stepIdeal(kPeriod, {dphi, kPi}, kDt);
+            for (int leg = 0; leg < kSixLegs; ++leg) {
                 if (!command.swing[leg])
                     continue;
                 const double t = k * kDt;
@@ -87,10 +90,10 @@ TEST(GaitDriver, IdealTriggersFollowTheTargetPhasesWithExactHandovers)
                 landing[leg] = k + std::llround(command.swingTime[leg] / kDt);
             }
             // The leg following in the sequence lifts exactly when its predecessor lands.
-            for (int leg = 0; leg < kLegCount; ++leg)
+            for (int leg = 0; leg < kSixLegs; ++leg)
                 if (command.swing[leg] && k > 300) {
                     bool handover = false;
-                    for (int other = 0; other < kLegCount; ++other)
+                    for (int other = 0; other < kSixLegs; ++other)
                         handover = handover || landing[other] == k;
                     EXPECT_TRUE(handover) << "dphi " << dphi << " leg " << leg << " k " << k;
                 }
@@ -102,7 +105,7 @@ TEST(GaitDriver, NoTriggersWithoutAUsablePeriod)
 {
     GaitDriver driver;
     for (int k = 0; k < 1000; ++k) {
-        std::array<double, kLegCount> p{};
+        std::array<double, kMaxLegs> p{};
         p.fill(0.5 + 0.5 * std::sin(k * 0.05));
         const GaitCommand command = driver.step(p, 0.0, kPi, kDt);
         for (bool swing : command.swing)

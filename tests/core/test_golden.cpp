@@ -8,6 +8,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 // Golden numbers: the state after 20000 iterations for seed 7, written as hex floats. Any
 // change to the arithmetic, however small, changes these bits. If a change is meant to
 // change the numbers, re-derive them and say why in the commit.
@@ -19,11 +22,11 @@ std::map<std::string, double> flatten(const LearnerState &s)
     std::map<std::string, double> values;
     for (int k = 0; k < kCpgDim; ++k)
         values["y" + std::to_string(k)] = s.y[k];
-    for (int i = 0; i < kLegCount; ++i)
+    for (int i = 0; i < kSixLegs; ++i)
         for (int k = 0; k < kCpgDim; ++k)
             values["w" + std::to_string(i) + "_" + std::to_string(k)] = s.w[i][k];
     if (s.method == Method::Plm) {
-        for (int i = 0; i < kLegCount; ++i)
+        for (int i = 0; i < kSixLegs; ++i)
             values["m" + std::to_string(i)] = s.m[i];
         values["a"] = s.a;
         values["p"] = s.p;
@@ -31,7 +34,7 @@ std::map<std::string, double> flatten(const LearnerState &s)
         for (int k = 0; k < kCpgDim; ++k)
             values["wsig" + std::to_string(k)] = s.wSig[k];
     } else {
-        for (int i = 0; i < kLegCount; ++i)
+        for (int i = 0; i < kSixLegs; ++i)
             values["eps" + std::to_string(i)] = s.eps[i];
     }
     return values;

@@ -13,6 +13,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 constexpr double kWave = kPi / 3;
@@ -24,8 +27,8 @@ constexpr int kSettleIterations = 700; // one period watching, then one full cyc
 struct Walked
 {
     HexapodReport report;
-    std::vector<int> swinging;                       // legs in swing after each iteration
-    std::vector<std::array<bool, kLegCount>> stance; // footfall diagram
+    std::vector<int> swinging;                      // legs in swing after each iteration
+    std::vector<std::array<bool, kMaxLegs>> stance; // footfall diagram
     std::vector<double> margin;
     std::vector<Point2> trunk;
     bool finite = true;
@@ -41,7 +44,7 @@ Walked walk(double dphi, bool ideal, HexapodConfig config = {}, std::uint64_t se
 {
     const HexapodConfig defaults;
     bool standard = config.stepLength == defaults.stepLength;
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         standard = standard && !config.disabled[leg];
     if (!standard)
         return walkUncached(dphi, ideal, config, seed, iterations);
@@ -64,8 +67,8 @@ Walked walkUncached(double dphi, bool ideal, HexapodConfig config, std::uint64_t
         EXPECT_TRUE(walker.step(learner));
         const HexapodWorld &world = walker.world();
         result.swinging.push_back(world.swingingCount());
-        std::array<bool, kLegCount> stance{};
-        for (int leg = 0; leg < kLegCount; ++leg) {
+        std::array<bool, kMaxLegs> stance{};
+        for (int leg = 0; leg < kSixLegs; ++leg) {
             stance[leg] = world.inStance(leg);
             const Point2 foot = world.footPosition(leg);
             result.finite = result.finite && std::isfinite(foot.x) && std::isfinite(foot.y);
@@ -113,7 +116,7 @@ TEST(HexapodWorld, LearnedAndIdealGaitsWalkForwardsStraight)
                 ASSERT_LT(
                     std::hypot(w.trunk[k].x - w.trunk[k - 1].x, w.trunk[k].y - w.trunk[k - 1].y),
                     0.005);
-            for (int leg = 0; leg < kLegCount; ++leg)
+            for (int leg = 0; leg < kSixLegs; ++leg)
                 EXPECT_GE(w.report.steps[leg], 11) << leg; // about 30 s / 2.2 s per cycle
         }
 }
@@ -189,7 +192,7 @@ TEST(HexapodWorld, DisabledLegNeverTouchesDownAndChangesTheFootfall)
         differences += lame.stance[k] != normal.stance[k];
     }
     EXPECT_GT(differences, 1000);
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         if (leg != 4)
             EXPECT_GE(lame.report.steps[leg], 11) << leg;
     EXPECT_TRUE(lame.finite);
@@ -220,7 +223,7 @@ TEST(HexapodWorld, RuntimeDisableLiftsTheFootAndResetRestoresIt)
     walker.reset();
     EXPECT_EQ(walker.report().iterations, 0);
     EXPECT_DOUBLE_EQ(walker.world().trunkPosition().x, HexapodWorld().trunkPosition().x);
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         EXPECT_TRUE(walker.world().inStance(leg));
 }
 
@@ -270,11 +273,11 @@ TEST(HexapodWorld, NeverProducesNanUnderExtremeValidSettings)
         HexapodWalk walker(config, false);
         const int iterations = c.dt >= 0.1 ? 400 : 2000; // 100 substeps per iteration at 0.5
         for (int k = 0; k < iterations; ++k) {
-            std::array<double, kLegCount> pulses{};
+            std::array<double, kMaxLegs> pulses{};
             for (double &p : pulses)
                 p = random.uniform01();
             walker.setIdealPhases(k % 200 < 50);
-            walker.step(pulses, c.period, c.dphi, c.dt);
+            walker.step(pulses, c.period, {c.dphi, kPi}, c.dt);
             const HexapodWorld &world = walker.world();
             const Point2 p = world.trunkPosition();
             const Point2 v = world.trunkVelocity();
@@ -282,7 +285,7 @@ TEST(HexapodWorld, NeverProducesNanUnderExtremeValidSettings)
                         std::isfinite(v.y) && std::isfinite(world.trunkHeading()) &&
                         std::isfinite(world.stabilityMargin()))
                 << "step " << c.stepLength << " dt " << c.dt << " k " << k;
-            for (int leg = 0; leg < kLegCount; ++leg) {
+            for (int leg = 0; leg < kSixLegs; ++leg) {
                 const Point2 foot = world.footPosition(leg);
                 ASSERT_TRUE(std::isfinite(foot.x) && std::isfinite(foot.y));
                 // The feet stay on their legs (a leg is ~0.1 m, the step at most 0.1 m).

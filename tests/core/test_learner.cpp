@@ -8,6 +8,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 TEST(Learner, StateExposesEveryQuantityAfterEachStep)
 {
     Learner learner(Method::Plm, Settings{}, kPi, 1);
@@ -18,7 +21,7 @@ TEST(Learner, StateExposesEveryQuantityAfterEachStep)
     EXPECT_DOUBLE_EQ(s.eta, 1.0 / (1.0 + 30.0 / 1000.0));
     EXPECT_TRUE(s.started);
     EXPECT_NEAR(s.phiHat, std::fmod(kTwoPi * (1.0 - s.p) + 2 * kTwoPi, kTwoPi), 1e-12);
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         double d2 = 0.0;
         for (int k = 0; k < kCpgDim; ++k)
             d2 += (s.y[k] - s.w[leg][k]) * (s.y[k] - s.w[leg][k]);
@@ -81,7 +84,7 @@ TEST(StateCsv, OneColumnPerQuantity)
 {
     Learner learner(Method::Plm, Settings{}, kPi, 2);
     learner.step(10);
-    const std::string header = stateCsvHeader();
+    const std::string header = stateCsvHeader(kSixLegs);
     const std::string row = stateCsvRow(learner.state());
     const auto columns = [](const std::string &line) {
         return std::count(line.begin(), line.end(), ',') + 1;
@@ -105,8 +108,8 @@ TEST(Learner, VicinityRadiiStayPositiveAtTheEndsOfTheRanges)
             ASSERT_FALSE(learner.divergence().has_value()) << key;
             const LearnerState &s = learner.state();
             if (method == Method::Snm) {
-                for (double eps : s.eps)
-                    EXPECT_GT(eps, 0.0) << key;
+                for (int leg = 0; leg < s.legCount; ++leg)
+                    EXPECT_GT(s.eps[leg], 0.0) << key;
             } else {
                 EXPECT_GT(s.epsSig, 0.0) << key;
             }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "legs.h"
+#include "leglayout.h"
 #include "phaseestimator.h"
 
 using namespace gaitlab;

@@ -7,16 +7,19 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 // The largest |g((m_i - m_4) - target_i)| over legs: m relative to leg 4, as the readout.
 double phaseWeightError(const LearnerState &state, double dphi)
 {
-    const auto target = targetPhases(dphi);
+    const auto target = targetPhases(LegLayout::hexapod(), {dphi, kPi});
     double worst = 0.0;
-    for (int leg = 0; leg < kLegCount; ++leg) {
-        const double relative = wrapTwoPi(state.m[leg] - state.m[kReferenceLeg]);
-        const double wanted = wrapTwoPi(target[leg] - target[kReferenceLeg]);
+    for (int leg = 0; leg < kSixLegs; ++leg) {
+        const double relative = wrapTwoPi(state.m[leg] - state.m[LegLayout::hexapod().reference()]);
+        const double wanted = wrapTwoPi(target[leg] - target[LegLayout::hexapod().reference()]);
         worst = std::max(worst, std::fabs(circularDifference(relative - wanted)));
     }
     return worst;

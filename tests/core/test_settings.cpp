@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "legs.h"
+#include "leglayout.h"
 #include "settings.h"
 
 using namespace gaitlab;

@@ -4,6 +4,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 struct Outcome
@@ -57,7 +60,7 @@ TEST(SpecialNormLearner, WeightsSettleNearTheCycleWithShrunkVicinities)
     Learner learner(Method::Snm, Settings{}, kPi, 3);
     learner.step(20000);
     const LearnerState &state = learner.state();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         EXPECT_GT(state.eps[leg], 0.0) << leg;
         EXPECT_LT(state.eps[leg], Settings{}.eps0) << leg;
     }

@@ -12,6 +12,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 // The row the definition gives: a Learner, measureGait() at K, 2K, ..., iterations.
@@ -161,17 +164,18 @@ TEST(GaitProbe, MeasuresWhatMeasureGaitMeasures)
     const GaitProbe probe(y, settings);
     SeededRandom random(42);
     for (int trial = 0; trial < 40; ++trial) {
-        std::array<Vec4, kLegCount> w = learner.state().w;
+        std::array<Vec4, kMaxLegs> w = learner.state().w;
         const double spread = trial < 10 ? 0.0 : (trial < 30 ? 0.5 : 40.0);
         for (auto &leg : w)
             for (double &v : leg)
                 v += spread * random.uniform(-1.0, 1.0);
-        const GaitMeasurement expected = measureGait(y, w, settings, 2.0 * kPi / 3.0);
-        const GaitMeasurement got = probe.measure(w, 2.0 * kPi / 3.0);
+        const GaitMeasurement expected =
+            measureGait(y, w, settings, LegLayout::hexapod(), {2.0 * kPi / 3.0, kPi});
+        const GaitMeasurement got = probe.measure(w, LegLayout::hexapod(), {2.0 * kPi / 3.0, kPi});
         SCOPED_TRACE(trial);
         EXPECT_EQ(got.valid, expected.valid);
         EXPECT_EQ(got.period, expected.period);
-        for (int leg = 0; leg < kLegCount; ++leg) {
+        for (int leg = 0; leg < kSixLegs; ++leg) {
             EXPECT_EQ(got.phase[leg], expected.phase[leg]);
             EXPECT_EQ(got.amplitude[leg], expected.amplitude[leg]);
         }

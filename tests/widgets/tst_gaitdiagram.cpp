@@ -6,6 +6,9 @@
 #include "widgettesting.h"
 
 using namespace gaitlab;
+
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
 using widgettesting::near;
 using widgettesting::pixel;
 
@@ -39,7 +42,7 @@ void TestGaitDiagram::swingsAreBarsStanceIsBlank()
     diagram.setSimulation(&sim);
     const QImage image = diagram.grab().toImage();
     const double start = diagram.windowStart(), end = diagram.windowEnd();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         const auto &swings = sim.swings(leg);
         int probed = 0;
         for (std::size_t i = 0; i < swings.size(); ++i) {

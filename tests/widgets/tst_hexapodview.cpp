@@ -6,6 +6,9 @@
 #include "widgettesting.h"
 
 using namespace gaitlab;
+
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
 using widgettesting::near;
 using widgettesting::pixel;
 
@@ -40,18 +43,18 @@ void TestHexapodView::stanceFeetFilledSwingFeetHollow()
     sim.step(4000);
     // Walk on to a moment with feet both up and down.
     for (int i = 0;
-         i < 2000 && (sim.world().swingingCount() == 0 || sim.world().swingingCount() == kLegCount);
+         i < 2000 && (sim.world().swingingCount() == 0 || sim.world().swingingCount() == kSixLegs);
          ++i)
         sim.step(1);
     const int swinging = sim.world().swingingCount();
-    QVERIFY(swinging > 0 && swinging < kLegCount);
+    QVERIFY(swinging > 0 && swinging < kSixLegs);
 
     HexapodView view;
     view.resize(520, 520);
     view.setSimulation(&sim);
     const QImage image = view.grab().toImage();
     int stance = 0, swing = 0, probed = 0;
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         const QPointF at = view.toView(sim.world().footPosition(leg));
         if (sim.world().inStance(leg))
             ++stance;
@@ -59,7 +62,7 @@ void TestHexapodView::stanceFeetFilledSwingFeetHollow()
             ++swing;
         // A foot another foot covers (a later leg is drawn on top) cannot be probed.
         bool covered = false;
-        for (int other = leg + 1; other < kLegCount; ++other) {
+        for (int other = leg + 1; other < kSixLegs; ++other) {
             const QPointF d = view.toView(sim.world().footPosition(other)) - at;
             covered = covered || std::hypot(d.x(), d.y()) < 2.0 * view.footRadius() + 4.0;
         }
@@ -83,7 +86,7 @@ void TestHexapodView::stanceFeetFilledSwingFeetHollow()
     }
     QVERIFY(probed >= 4);
     QCOMPARE(swing, swinging);
-    QCOMPARE(stance + swing, kLegCount);
+    QCOMPARE(stance + swing, kSixLegs);
 }
 
 void TestHexapodView::cameraFollowsTheTrunk()

@@ -10,6 +10,9 @@
 #include "widgettesting.h"
 
 using namespace gaitlab;
+
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
 using widgettesting::colourAround;
 
 // The limit-cycle view draws each w_i in its leg colour where the projection puts it, and the
@@ -39,7 +42,7 @@ void TestLimitCycleView::weightsAreDrawnInLegColours()
     Simulation sim;
     LearnerState state = sim.state();
     // Six weights spread over every coordinate pair, the CPG state and w_sig away from them.
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         state.w[leg] =
             Vec4{-0.45 + 0.18 * leg, 0.45 - 0.18 * leg, 0.05 + 0.09 * leg, 0.5 - 0.09 * leg};
     state.y = Vec4{0.45, 0.45, 0.55, 0.55};
@@ -55,7 +58,7 @@ void TestLimitCycleView::weightsAreDrawnInLegColours()
     view.refresh();
     QCoreApplication::processEvents();
     const QImage image = view.grab().toImage();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         const QPointF at = view.viewPosition(state.w[leg]);
         QVERIFY2(colourAround(image, at, LegPalette::color(leg), 1),
                  qPrintable(QStringLiteral("leg %1 at (%2, %3): %4")
@@ -77,7 +80,7 @@ void TestLimitCycleView::seriesHoldTheState()
     QCOMPARE(view.projection(), LimitCycleView::Principal);
     view.setProjection(LimitCycleView::U1U2);
     const LearnerState &state = sim.state();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         QCOMPARE(view.weightSeries(leg)->count(), 1);
         QCOMPARE(view.weightSeries(leg)->at(0), QPointF(state.w[leg][0], state.w[leg][1]));
     }

@@ -263,7 +263,8 @@ void TestMainWindow::exportsTracesAndTheWindow()
     QFile file(csv);
     QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
     const QList<QByteArray> lines = file.readAll().split('\n');
-    QCOMPARE(lines.first(), QByteArray::fromStdString(stateCsvHeader()));
+    QCOMPARE(lines.first(),
+             QByteArray::fromStdString(stateCsvHeader(window.simulation()->legs().count())));
     QCOMPARE(lines.size(), 701 + 2); // header, 701 states, trailing newline
     QCOMPARE(lines[701], QByteArray::fromStdString(stateCsvRow(window.simulation()->state())));
     const QString png = m_dir.filePath(QStringLiteral("window.png"));

@@ -9,10 +9,13 @@
 #include "widgettesting.h"
 
 using namespace gaitlab;
+
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
 using widgettesting::near;
 using widgettesting::pixel;
 
-using Phases = std::array<double, kLegCount>;
+using Phases = std::array<double, kMaxLegs>;
 Q_DECLARE_METATYPE(Phases)
 
 // The phase circle puts leg i's dot at the angle of m_i (PLM) or of its measured phase (SNM),
@@ -59,7 +62,7 @@ void TestPhaseCircleView::dotsSitAtTheAnglesOfM()
     view.resize(size);
     view.setSimulation(&sim);
     const QImage image = view.grab().toImage();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         const QColor seen = pixel(image, onCircle(view, m[leg], view.circleRadius()));
         QVERIFY2(near(seen, LegPalette::color(leg)),
                  qPrintable(QStringLiteral("leg %1: %2 instead of %3")
@@ -74,20 +77,21 @@ void TestPhaseCircleView::targetsAreHollowRingsAlignedToLegFour()
     QVERIFY(sim.setDphi(kPi / 3.0).isEmpty()); // wave: six distinct targets
     // Dots far from every target: targets are m_4 + (phi_i - phi_4); put m_i half-way between.
     const double m4 = 1.0;
-    const auto phi = targetPhases(kPi / 3.0);
+    const auto phi = targetPhases(LegLayout::hexapod(), {kPi / 3.0, kPi});
     Phases m{};
-    for (int leg = 0; leg < kLegCount; ++leg)
-        m[leg] = wrapTwoPi(m4 + phi[leg] - phi[kReferenceLeg] + (leg == kReferenceLeg ? 0.0 : 0.5));
+    for (int leg = 0; leg < kSixLegs; ++leg)
+        m[leg] = wrapTwoPi(m4 + phi[leg] - phi[LegLayout::hexapod().reference()] +
+                           (leg == LegLayout::hexapod().reference() ? 0.0 : 0.5));
     QVERIFY(widgettesting::placePhases(sim, m).isEmpty());
     PhaseCircleView view;
     view.resize(520, 380);
     view.setSimulation(&sim);
     const QImage image = view.grab().toImage();
     const double ring = PhaseCircleView::kDotRadius + 3.0;
-    for (int leg = 0; leg < kLegCount; ++leg) {
-        if (leg == kReferenceLeg)
+    for (int leg = 0; leg < kSixLegs; ++leg) {
+        if (leg == LegLayout::hexapod().reference())
             continue;
-        const double target = wrapTwoPi(m4 + phi[leg] - phi[kReferenceLeg]);
+        const double target = wrapTwoPi(m4 + phi[leg] - phi[LegLayout::hexapod().reference()]);
         // The ring's outer edge carries the leg's colour, its centre does not (hollow).
         bool edgeSeen = false;
         for (double r = ring - 1.0; r <= ring + 1.0; r += 0.5)
@@ -116,7 +120,7 @@ void TestPhaseCircleView::snmShowsMeasuredPhases()
     view.setSimulation(&sim);
     const QImage image = view.grab().toImage();
     // Leg 4 defines phase 0; a leg whose phase no earlier leg shares sits on the circle itself.
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         bool stacked = false;
         for (int other = 0; other < leg; ++other)
             stacked = stacked || std::abs(circularDifference(gait.phase[leg] - gait.phase[other])) *
@@ -128,7 +132,7 @@ void TestPhaseCircleView::snmShowsMeasuredPhases()
         QVERIFY2(near(seen, LegPalette::color(leg)),
                  qPrintable(QStringLiteral("leg %1: %2").arg(leg + 1).arg(seen.name())));
     }
-    QCOMPARE(gait.phase[kReferenceLeg], 0.0);
+    QCOMPARE(gait.phase[LegLayout::hexapod().reference()], 0.0);
 }
 
 QTEST_MAIN(TestPhaseCircleView)

@@ -10,6 +10,9 @@
 #include "widgettesting.h"
 
 using namespace gaitlab;
+
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
 using widgettesting::colourAround;
 
 // The pulse chart's series hold the learner's pulses over the window; their peaks are drawn in
@@ -48,7 +51,7 @@ void TestPulseChart::seriesHoldTheLearnersValues()
     const auto &trace = sim.trace();
     const LearnerState &state = sim.state();
     // 5 time units = 500 samples, fewer than the decimation limit: every sample is there.
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         const QList<QPointF> points = chart.pulseSeries(leg)->points();
         QCOMPARE(points.size(), 501);
         QCOMPARE(points.last(), QPointF(state.time, state.pulses[leg]));
@@ -84,7 +87,7 @@ void TestPulseChart::peaksAreDrawnInLegColours()
     QCoreApplication::processEvents();
     const QImage image = chart.grab().toImage();
     const auto &trace = sim.trace();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         // The highest sample of this leg's pulse in the window, where it tops all others.
         std::size_t best = trace.size() - 250;
         for (std::size_t i = trace.size() - 240; i < trace.size() - 10; ++i)
@@ -136,7 +139,7 @@ void TestPulseChart::pulsePeakChartHoldsOnePeakPerCycle()
     // The last complete cycle's peak is the highest pulse between the last two crossings.
     const double from = history.at(history.size() - 2).time, to = history.back().time;
     const auto &trace = sim.trace();
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         double highest = 0.0;
         for (std::size_t i = 0; i < trace.size(); ++i)
             if (trace.at(i).time > from && trace.at(i).time <= to)

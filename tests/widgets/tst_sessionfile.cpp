@@ -25,6 +25,9 @@
 using gaitlab::LearnerState;
 using gaitlab::Method;
 
+// The thesis's body (SPEC §1): format version 1 holds six legs.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 std::uint64_t bits(double v)
@@ -53,7 +56,7 @@ bool sameState(const LearnerState &a, const LearnerState &b)
         same = same && bits(a.*f) == bits(b.*f);
     same = same && sameBits(a.y, b.y) && sameBits(a.eps, b.eps) && sameBits(a.m, b.m) &&
            sameBits(a.pulses, b.pulses) && sameBits(a.wSig, b.wSig);
-    for (int leg = 0; leg < gaitlab::kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         same = same && sameBits(a.w[leg], b.w[leg]);
     return same;
 }
@@ -125,10 +128,10 @@ Session randomSession(std::mt19937_64 &rng, bool withState)
     s.eta = std::fabs(anyDouble(rng));
     for (double &v : s.y)
         v = anyDouble(rng);
-    for (auto &w : s.w)
-        for (double &v : w)
+    for (int leg = 0; leg < kSixLegs; ++leg)
+        for (double &v : s.w[leg])
             v = anyDouble(rng);
-    for (int leg = 0; leg < gaitlab::kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         s.eps[leg] = anyDouble(rng);
         s.m[leg] = inRange(rng, 0.0, gaitlab::kTwoPi, true);
         s.pulses[leg] = inRange(rng, 0.0, 1.0, false);

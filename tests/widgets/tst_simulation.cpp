@@ -7,6 +7,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 bool finite(const LearnerState &s)
@@ -84,7 +87,7 @@ void TestSimulation::historiesStayBounded()
     QVERIFY(sim.slowHistory().size() <= sim.slowHistory().capacity());
     sim.setWalking(true);
     sim.step(20000);
-    for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int leg = 0; leg < kSixLegs; ++leg) {
         QVERIFY(sim.swings(leg).size() <= Simulation::kSwingCapacity);
         QVERIFY(sim.swings(leg).size() > 0);
     }

@@ -8,7 +8,7 @@
 #include <QTest>
 
 #include "gaitsweep.h"
-#include "legs.h"
+#include "leglayout.h"
 #include "sweeppanel.h"
 
 using namespace gaitlab;

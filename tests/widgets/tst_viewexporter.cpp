@@ -19,6 +19,9 @@
 
 using namespace gaitlab;
 
+// The thesis's body (SPEC §1): what these tests check against its numbers.
+const int kSixLegs = gaitlab::LegLayout::hexapod().count();
+
 namespace {
 
 QWidget *makeView(const QString &kind, Simulation *sim)
@@ -106,7 +109,7 @@ void TestViewExporter::pngHasTheRequestedSize()
     QCOMPARE(image.size(), QSize(qRound(431 * scale), qRound(297 * scale)));
     // Not a blank picture: some pixel carries a leg colour (a(t)'s colour for that chart).
     QList<QColor> colours{PhaseSpeedChart::kSpeedColor};
-    for (int leg = 0; leg < kLegCount; ++leg)
+    for (int leg = 0; leg < kSixLegs; ++leg)
         colours.append(LegPalette::color(leg));
     bool coloured = false;
     for (int y = 0; y < image.height() && !coloured; y += 2)

@@ -35,7 +35,7 @@ inline QColor pixel(const QImage &image, QPointF at)
 }
 
 // Like the learner's own state, with the phase weights m_i replaced (PLM).
-inline QString placePhases(Simulation &simulation, const std::array<double, gaitlab::kLegCount> &m)
+inline QString placePhases(Simulation &simulation, const std::array<double, gaitlab::kMaxLegs> &m)
 {
     gaitlab::LearnerState state = simulation.state();
     state.m = m;

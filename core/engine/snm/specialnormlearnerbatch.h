@@ -1,0 +1,52 @@
+#pragma once
+
+#include <array>
+
+#include "learnerbatch.h"
+#include "specialnorm.h"
+
+namespace gaitlab {
+
+// The special-norm method (SNM, thesis §3.1, Eq. 16-28): each w_i is drawn to the CPG state
+// inside its dynamic vicinity and otherwise kept at distance d(phi_ij) from every other
+// weight, measured in the CPG's special norm.
+class SpecialNormLearnerBatch : public LearnerBatch
+{
+public:
+    static constexpr int kMaxPairs = kMaxLegs * (kMaxLegs - 1) / 2;
+
+    SpecialNormLearnerBatch(std::size_t instances, const Settings &settings, const LegLayout &legs,
+                            const GaitSpec &gait);
+
+    const SpecialNorm &specialNorm() const { return m_norm; }
+
+protected:
+    void computeNext(std::size_t begin, std::size_t end) override;
+    void initialiseLane(std::size_t lane, SeededRandom &random) override;
+    void gatherLane(std::size_t lane, LearnerState &state) const override;
+    void scatterLane(std::size_t lane, const LearnerState &state) override;
+    const char *componentName(int component) const override;
+    void parametersChanged() override;
+
+private:
+    void stepWeights(std::size_t begin, std::size_t end);
+
+    // eps_i follows the shared components, one per leg.
+    int epsComponent(int leg) const { return sharedComponents(m_legs) + leg; }
+
+    SpecialNorm m_norm;
+    Settings m_normSettings; // the CPG settings m_norm was fitted for
+    bool m_normValid = false;
+    // The pairs (i, j), i < j, of working legs in the order (0,1), (0,2), ..., and their target
+    // distance D_ij = d(|phi_i - phi_j|).
+    struct Pair
+    {
+        int i, j;
+        double target;
+    };
+    std::array<Pair, kMaxPairs> m_pairs{};
+    int m_pairCount = 0;
+    double m_share = 0.0; // 1 / the number of working legs
+};
+
+} // namespace gaitlab

@@ -1,0 +1,30 @@
+#pragma once
+
+// Put before a loop over lanes: its iterations are independent (each reads lanes of cur()
+// or block-local arrays and writes the same lane of next()). GCC does not trust __restrict on
+// local pointers and gives up on loops with more streams than its alias-check limit.
+#if defined(__clang__)
+#define GAITLAB_LANE_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define GAITLAB_LANE_LOOP _Pragma("GCC ivdep")
+#else
+#define GAITLAB_LANE_LOOP
+#endif
+
+// Put before a function that runs a kernel over lanes: GCC builds it for x86-64-v4 (AVX-512),
+// x86-64-v3 (AVX2) and the baseline and picks the best variant the CPU has at load time.
+// Every variant computes the same IEEE operations (no contraction), so the bits match.
+#if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define GAITLAB_LANE_KERNEL                                                                        \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define GAITLAB_LANE_KERNEL
+#endif
+
+// Put before a helper that a GAITLAB_LANE_KERNEL calls per lane block: inlined into each
+// clone, it is compiled for that clone's instruction set.
+#if defined(__GNUC__)
+#define GAITLAB_LANE_INLINE inline __attribute__((always_inline))
+#else
+#define GAITLAB_LANE_INLINE inline
+#endif

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstddef>
+
+#include "constants.h"
+#include "settings.h"
+
+namespace gaitlab {
+
+// The Matsuoka oscillator (Eq. 1-6, SPEC §2): y = (u1, u2, v1, v2).
+struct MatsuokaParameters
+{
+    double tau = 0.5;
+    double gamma = 0.25;
+    double alpha = 2.5;
+    double beta = 2.5;
+
+    static MatsuokaParameters from(const Settings &settings)
+    {
+        return {settings.tau, settings.gamma, settings.alpha, settings.beta};
+    }
+};
+
+constexpr Vec4 kMatsuokaInitialState{0.1, 0.0, 0.0, 0.0};
+
+// One explicit Euler step of one oscillator.
+inline void matsuokaStep(double &u1, double &u2, double &v1, double &v2,
+                         const MatsuokaParameters &cpg, double dt)
+{
+    const double h1 = u1 > 0.0 ? u1 : 0.0;
+    const double h2 = u2 > 0.0 ? u2 : 0.0;
+    const double du1 = (-u1 - cpg.alpha * h2 - cpg.beta * v1 + 1.0) / cpg.gamma;
+    const double du2 = (-u2 - cpg.alpha * h1 - cpg.beta * v2 + 1.0) / cpg.gamma;
+    const double dv1 = (h1 - v1) / cpg.tau;
+    const double dv2 = (h2 - v2) / cpg.tau;
+    u1 += dt * du1;
+    u2 += dt * du2;
+    v1 += dt * dv1;
+    v2 += dt * dv2;
+}
+
+inline Vec4 matsuokaStep(Vec4 y, const MatsuokaParameters &cpg, double dt)
+{
+    matsuokaStep(y[0], y[1], y[2], y[3], cpg, dt);
+    return y;
+}
+
+// Steps lanes [0, n) of a structure-of-arrays CPG state from cur to next.
+void matsuokaStepLanes(const double *const cur[kCpgDim], double *const next[kCpgDim], std::size_t n,
+                       const MatsuokaParameters &cpg, double dt);
+
+} // namespace gaitlab
