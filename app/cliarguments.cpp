@@ -358,6 +358,11 @@ CliParseResult parseCliArguments(const QStringList &arguments)
                             .arg(key, assignment.mid(equals + 1)));
         args.settings.*(info->field) = *value;
     }
+    if (args.failedLegs.any() && args.command != "walk" && args.failAt > args.iterations)
+        return fail(QStringLiteral("--fail-at %1 is beyond --iterations %2: the legs would never "
+                                   "fail (walk lets them fail while it walks)")
+                        .arg(args.failAt)
+                        .arg(args.iterations));
     if (const auto problem = gaitlab::validate(args.settings))
         return fail(QStringLiteral("--set ") + QString::fromStdString(*problem));
     if (parser.isSet(trace)) {

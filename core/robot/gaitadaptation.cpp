@@ -56,9 +56,11 @@ double nominalStabilityMargin(const HexapodConfig &robot, const GaitSpec &gait,
             // Time since this leg's lift-off, in periods.
             double since = cycle - phase[leg] / kTwoPi;
             since -= std::floor(since);
-            if (since < swingShare)
-                continue; // in the air
-            const double stance = (since - swingShare) / (1.0 - swingShare);
+            // In the air; at the very end of its swing a foot is down again, as the robot
+            // lands it on the iteration the next leg lifts (a tripod's handover).
+            if (since < swingShare - 1e-9)
+                continue;
+            const double stance = std::max(0.0, since - swingShare) / (1.0 - swingShare);
             const Point2 neutral = HexapodWorld::nominalNeutral(robot, leg);
             feet.push_back({neutral.x + half - 2.0 * half * stance, neutral.y});
         }

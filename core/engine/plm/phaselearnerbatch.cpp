@@ -1,6 +1,7 @@
 #include "phaselearnerbatch.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "circular.h"
 #include "fastexp.h"
@@ -53,6 +54,10 @@ PhaseCouplings phaseCouplings(const LegLayout &legs, const GaitSpec &gait, const
                 if (alive(other)) {
                     c.neighbour = legs.legAt(side, other);
                     c.offset = static_cast<double>(rank - other) * gait.dphi;
+                    // Across a gap the summed offset can pass pi; the offset term only
+                    // settles for an offset in (-pi, pi]. Neighbours keep the thesis's value.
+                    if (std::abs(rank - other) > 1)
+                        c.offset = circularDifference(wrapTwoPi(c.offset));
                     break;
                 }
             const int twin = legs.contralateral(leg);
