@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.21)
-project(GaitLab VERSION 0.1.0 LANGUAGES CXX)
+project(GaitLab VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Desktop lab for self-organizing hexapod gait learners")
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,6 +13,8 @@ endif()
 option(GAITLAB_BUILD_GUI "Build the Qt window and the widget tests" ON)
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The reverse-DNS id of the desktop entry, the icon and the AppStream metainfo.
+set(GAITLAB_APP_ID "io.github.gaitlab.gaitlab" CACHE STRING "Desktop application id")
 
 if(GAITLAB_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -33,4 +37,5 @@ if(GAITLAB_BUILD_GUI)
     add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+add_subdirectory(packaging)
 add_subdirectory(tests)

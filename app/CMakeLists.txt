@@ -1,9 +1,11 @@
 # The command-line parser is a library of its own so that tests and the fuzzer reach it.
 add_library(gaitlab_cliparse STATIC
     cliarguments.cpp cliarguments.h
+    clihelp.cpp clihelp.h
 )
 target_include_directories(gaitlab_cliparse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitlab_cliparse PUBLIC gaitlab_core Qt6::Core)
+target_compile_definitions(gaitlab_cliparse PRIVATE GAITLAB_VERSION="${PROJECT_VERSION}")
 
 qt_add_executable(gaitlab-cli
     clicommands.cpp clicommands.h
@@ -14,6 +16,7 @@ qt_add_executable(gaitlab-cli
 )
 target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)
 set_target_properties(gaitlab-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
+install(TARGETS gaitlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The window (issue 4): the main window is a library so that the widget tests drive it too.
 if(GAITLAB_BUILD_GUI)
@@ -29,6 +32,8 @@ if(GAITLAB_BUILD_GUI)
         ../resources/gaitlab.qrc
     )
     set_target_properties(gaitlab PROPERTIES AUTORCC ON WIN32_EXECUTABLE ON MACOSX_BUNDLE OFF)
-    target_compile_definitions(gaitlab PRIVATE PROJECT_VERSION="${PROJECT_VERSION}")
+    target_compile_definitions(gaitlab PRIVATE PROJECT_VERSION="${PROJECT_VERSION}"
+                                               GAITLAB_APP_ID="${GAITLAB_APP_ID}")
     target_link_libraries(gaitlab PRIVATE gaitlab_window gaitlab_widgets gaitlab_core Qt6::Widgets)
+    install(TARGETS gaitlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -1,4 +1,5 @@
 #include "cliarguments.h"
+#include "clihelp.h"
 
 #include <QCommandLineParser>
 
@@ -8,19 +9,6 @@
 namespace {
 
 const QStringList kCommands{"learn", "walk", "bench", "sweep"};
-
-QString usage()
-{
-    return QStringLiteral(
-        "usage: gaitlab-cli COMMAND [options]\n"
-        "  learn --method plm|snm --dphi VALUE --seed N --iterations N [--set KEY=VALUE ...]\n"
-        "        [--trace FILE.csv] [--every K]\n"
-        "  walk  --method plm|snm --dphi VALUE --seed N --iterations N --seconds S\n"
-        "        [--step-length M] [--disable-leg N ...] [--ideal] [--trace FILE.csv]\n"
-        "  bench --method plm|snm --cpgs N --iterations N [--threads T]\n"
-        "  sweep --method plm|snm --dphi FROM:TO:STEP --seeds A:B --iterations N [--threads T]\n"
-        "VALUE: radians (1.047), pi/3-style fractions, or wave|transition|tripod.\n");
-}
 
 std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, std::int64_t max)
 {
@@ -56,7 +44,12 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         return result;
     }
     if (arguments.first() == "--help" || arguments.first() == "-h" || arguments.first() == "help") {
-        result.helpText = usage();
+        result.helpText = arguments.size() > 1 ? cliCommandHelpText(arguments[1]) : QString();
+        result.helpText = result.helpText.isEmpty() ? cliUsageText() : result.helpText;
+        return result;
+    }
+    if (arguments.first() == "--version" || arguments.first() == "-V") {
+        result.helpText = cliVersionText();
         return result;
     }
     CliArguments args;
@@ -94,7 +87,7 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         return result;
     }
     if (parser.isSet(help)) {
-        result.helpText = usage();
+        result.helpText = cliCommandHelpText(args.command);
         return result;
     }
     if (!parser.positionalArguments().isEmpty()) {

@@ -37,7 +37,7 @@ struct CliParseResult
 {
     std::optional<CliArguments> arguments;
     QString error;    // set when arguments is empty and the input was bad
-    QString helpText; // set for --help
+    QString helpText; // set for --help and --version: print it and exit 0
 };
 
 // arguments excludes the program name.

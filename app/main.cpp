@@ -29,10 +29,14 @@ int main(int argc, char *argv[])
     QApplication::setOrganizationName(QStringLiteral("GaitLab"));
     QApplication::setApplicationName(QStringLiteral("GaitLab"));
     QApplication::setApplicationVersion(QStringLiteral(PROJECT_VERSION));
+    QGuiApplication::setDesktopFileName(QStringLiteral(GAITLAB_APP_ID));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("GaitLab: self-organizing gait generation for hexapods"));
+    parser.setApplicationDescription(QStringLiteral(
+        "GaitLab: self-organizing gait generation for hexapods. The window shows a Matsuoka CPG\n"
+        "and its learner, the phase-learning method (PLM) or the special-norm method (SNM),\n"
+        "learning a gait while you steer it: the limit cycle, the phase circle, the pulses, the\n"
+        "walking hexapod and its gait diagram. gaitlab-cli(1) runs the same learners headless."));
     parser.addHelpOption();
     parser.addVersionOption();
     const QCommandLineOption method({QStringLiteral("m"), QStringLiteral("method")},

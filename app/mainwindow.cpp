@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -39,6 +40,11 @@ using namespace gaitlab;
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("GaitLab"));
+    // The application icon (resources/icons, also installed into the hicolor theme).
+    QIcon icon;
+    for (const int size : {16, 22, 24, 32, 48, 64, 128, 256})
+        icon.addFile(QStringLiteral(":/icons/gaitlab-%1.png").arg(size), QSize(size, size));
+    setWindowIcon(icon);
     m_simulation = new Simulation(this);
     buildViews();
     buildDocks();

@@ -17,6 +17,7 @@ if(GAITLAB_BUILD_GUI)
 endif()
 add_subdirectory(bench)
 add_subdirectory(fuzz)
+add_subdirectory(install)
 
 add_test(NAME format_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format_check PROPERTIES LABELS style)

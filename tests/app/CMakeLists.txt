@@ -10,3 +10,9 @@ set_tests_properties(cli_contract PROPERTIES LABELS cli)
 add_test(NAME cli_walk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_walk.sh $<TARGET_FILE:gaitlab-cli>)
 set_tests_properties(cli_walk PROPERTIES LABELS cli)
+
+# gaitlab-cli --help, COMMAND --help and --version (issue 13).
+add_executable(test_clihelp test_clihelp.cpp)
+target_link_libraries(test_clihelp PRIVATE gaitlab_cliparse GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_clihelp PRIVATE GAITLAB_VERSION="${PROJECT_VERSION}")
+gtest_discover_tests(test_clihelp DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

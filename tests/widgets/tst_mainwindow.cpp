@@ -2,6 +2,8 @@
 
 #include <QDir>
 #include <QFile>
+#include <QIcon>
+#include <QImage>
 #include <QImageReader>
 #include <QLineSeries>
 #include <QPushButton>
@@ -62,6 +64,7 @@ private slots:
     void presetsLoad();
     void divergencePausesWithABanner();
     void exportsTracesAndTheWindow();
+    void usesTheApplicationIcon();
 
 private:
     QTemporaryDir m_dir;
@@ -271,6 +274,21 @@ void TestMainWindow::exportsTracesAndTheWindow()
     QImageReader reader(png);
     QCOMPARE(reader.format(), QByteArray("png"));
     QCOMPARE(reader.size(), window.size());
+}
+
+// The window icon is the one installed into the hicolor theme, at every size installed there.
+void TestMainWindow::usesTheApplicationIcon()
+{
+    MainWindow window;
+    const QIcon icon = window.windowIcon();
+    QVERIFY(!icon.isNull());
+    for (const int size : {16, 22, 24, 32, 48, 64, 128, 256}) {
+        QVERIFY2(icon.availableSizes().contains(QSize(size, size)),
+                 qPrintable(QString::number(size)));
+        const QImage image = icon.pixmap(QSize(size, size)).toImage();
+        QCOMPARE(image.size(), QSize(size, size));
+        QVERIFY(image.pixelColor(size / 2, size / 2).alpha() > 0); // the icon, not a blank
+    }
 }
 
 QTEST_MAIN(TestMainWindow)
