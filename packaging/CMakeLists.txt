@@ -87,11 +87,13 @@ set(CPACK_PACKAGE_NAME gaitlab)
 set(CPACK_PACKAGE_VENDOR GaitLab)
 set(CPACK_PACKAGE_CONTACT "${GAITLAB_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "desktop lab for self-organizing hexapod gait learners")
-set(CPACK_PACKAGE_DESCRIPTION
-    "GaitLab embeds a Matsuoka oscillator (CPG) and two learners, the special-norm method and \
-the phase-learning method, that teach six leg neurons to fire in the order of a gait. The \
-window shows them learning, a simulated hexapod walking with the learned gait, and exports \
-figures and data; gaitlab-cli runs the same learners headless.")
+# The long description in lines of Debian's width.
+string(JOIN "\n" CPACK_PACKAGE_DESCRIPTION
+    "GaitLab embeds a Matsuoka oscillator (a central pattern generator) and two"
+    "learners, the special-norm method and the phase-learning method, that teach"
+    "six leg neurons of a hexapod to fire in the order of a gait. The window shows"
+    "them learning and a simulated hexapod walking with the learned gait, and"
+    "exports figures and data; gaitlab-cli runs the same learners headless.")
 set(CPACK_PACKAGE_HOMEPAGE_URL "${GAITLAB_HOMEPAGE}")
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -111,7 +111,7 @@ _gaitlab_cli_files()
 _gaitlab_cli()
 {
     local cur=\${COMP_WORDS[COMP_CWORD]} prev=\${COMP_WORDS[COMP_CWORD - 1]}
-    local command= i
+    local command='' i
     COMPREPLY=()
     [ \"\$prev\" = = ] && return # a --set value
     for ((i = 1; i < COMP_CWORD; i++)); do

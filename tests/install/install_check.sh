@@ -73,8 +73,9 @@ if [ "$gui" = ON ]; then
     grep -q "<release version=\"$version\"" "$metainfo" || fail "metainfo has no release $version"
     # The screenshot is the README's.
     shot=$(grep -o '](resources/screenshots/[^)]*)' "$source/README.md" | head -n 1 | tr -d '()]')
-    [ -n "$shot" ] && grep -q "<image type=\"source\"[^>]*>https://[^<]*/$shot</image>" "$metainfo" ||
+    if [ -z "$shot" ] || ! grep -q "<image type=\"source\"[^>]*>https://[^<]*/$shot</image>" "$metainfo"; then
         fail "metainfo screenshot is not the README's ($shot)"
+    fi
     grep -q '<description>' "$metainfo" || fail "metainfo has no description"
 fi
 
@@ -125,15 +126,21 @@ complete_line() { # words...: prints the completions of the last word
 complete_line gaitlab-cli sweep --st | grep -q . && fail "completion: sweep offers walk's --step-length"
 
 # The installed programs, run with a clean environment far from the build and source trees.
-run() { (cd "$work" && env -i PATH=/usr/bin:/bin HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config" \
-    XDG_DATA_HOME="$work/home/.local/share" XDG_RUNTIME_DIR="$work/run" QT_QPA_PLATFORM=offscreen "$@"); }
+# (The sanitizer build's options are kept, so its leak checker runs on the installed programs.)
+run() {
+    (cd "$work" && env -i PATH=/usr/bin:/bin HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config" \
+        XDG_DATA_HOME="$work/home/.local/share" XDG_RUNTIME_DIR="$work/run" QT_QPA_PLATFORM=offscreen \
+        ${ASAN_OPTIONS:+ASAN_OPTIONS="$ASAN_OPTIONS"} ${UBSAN_OPTIONS:+UBSAN_OPTIONS="$UBSAN_OPTIONS"} \
+        "$@")
+}
 mkdir -p "$work/home" "$work/run" && chmod 700 "$work/run"
 [ "$(run "$cli" --version)" = "gaitlab-cli $version" ] || fail "gaitlab-cli --version: $(run "$cli" --version)"
 run "$cli" learn --help | grep -q 'Default: 20000' || fail "gaitlab-cli learn --help has no defaults"
 run "$cli" learn --method plm --dphi wave --seed 3 --iterations 3000 >"$work/learn.json" 2>"$work/learn.err" ||
     fail "installed gaitlab-cli learn failed: $(cat "$work/learn.err")"
-grep -q '"correct"' "$work/learn.json" && grep -q '"period"' "$work/learn.json" ||
+if ! grep -q '"correct"' "$work/learn.json" || ! grep -q '"period"' "$work/learn.json"; then
     fail "installed gaitlab-cli learn printed no result: $(head -c 300 "$work/learn.json")"
+fi
 if have readelf && readelf -d "$cli" | grep -qiE 'r(un)?path.*'"$build"; then
     fail "installed gaitlab-cli still has the build folder in its RUNPATH"
 fi
