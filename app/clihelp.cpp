@@ -72,14 +72,19 @@ QString optionTerm(const CliOptionHelp &option)
     return term;
 }
 
-const CliArguments kDefaults;
+// The parser's defaults, so the help cannot state others.
+const CliArguments &defaults()
+{
+    static const CliArguments arguments;
+    return arguments;
+}
 
 CliOptionHelp methodOption()
 {
     return {"--method", "plm|snm",
             QStringLiteral("Learner: plm, the phase-learning method, or snm, the special-norm "
                            "method. Default: %1.")
-                .arg(QString::fromUtf8(gaitlab::methodName(kDefaults.method)))};
+                .arg(QString::fromUtf8(gaitlab::methodName(defaults().method)))};
 }
 
 CliOptionHelp dphiOption()
@@ -96,14 +101,14 @@ CliOptionHelp seedOption(const char *what)
     return {"--seed", "N",
             QStringLiteral("%1, a whole number in [0, 2^63). Default: %2.")
                 .arg(QString::fromUtf8(what))
-                .arg(kDefaults.seed)};
+                .arg(defaults().seed)};
 }
 
 CliOptionHelp iterationsOption()
 {
     return {"--iterations", "N",
             QStringLiteral("Learning iterations, a whole number in [0, 1e10]. Default: %1.")
-                .arg(kDefaults.iterations)};
+                .arg(defaults().iterations)};
 }
 
 CliOptionHelp setOption()
@@ -118,7 +123,7 @@ CliOptionHelp threadsOption()
     return {"--threads", "T",
             QStringLiteral("Worker threads, a whole number in [1, 256]; the results do not depend "
                            "on it. Default: %1.")
-                .arg(kDefaults.threads)};
+                .arg(defaults().threads)};
 }
 
 CliOptionHelp helpOption()
@@ -147,7 +152,7 @@ std::vector<CliCommandHelp> makeTable()
                           "Default: no trace.")},
           {"--every", "K",
            QStringLiteral("Trace every K-th iteration, a whole number >= 1. Default: %1.")
-               .arg(kDefaults.every)},
+               .arg(defaults().every)},
           helpOption()},
          true});
     table.push_back(
@@ -164,7 +169,7 @@ std::vector<CliCommandHelp> makeTable()
           {"--seconds", "S",
            QStringLiteral("Seconds of robot time to walk after learning, a number in [0, 1e6]. "
                           "Default: %1.")
-               .arg(number(kDefaults.seconds))},
+               .arg(number(defaults().seconds))},
           {"--step-length", "M",
            QStringLiteral("Foot travel per step in metres, a number in [0.005, 0.1]. Default: "
                           "%1.")
@@ -178,22 +183,22 @@ std::vector<CliCommandHelp> makeTable()
                           "CSV. Default: no trace.")},
           {"--every", "K",
            QStringLiteral("Trace every K-th walking step, a whole number >= 1. Default: %1.")
-               .arg(kDefaults.every)},
+               .arg(defaults().every)},
           helpOption()},
          true});
     table.push_back(
         {"bench",
          "Time N independent learners (thesis Table 6).",
-         "Runs N independent learners, seeds N, N + 1, ..., for the given iterations and prints "
-         "one JSON object: seconds, nanoseconds per instance-step, instances, iterations and "
-         "threads.",
+         "Runs --cpgs independent learners, seeded S, S + 1, ... from --seed S, for the given "
+         "iterations and prints one JSON object: seconds, nanoseconds per instance-step, "
+         "instances, iterations and threads.",
          {methodOption(),
           dphiOption(),
           seedOption("Seed of the first instance"),
           iterationsOption(),
           {"--cpgs", "N",
            QStringLiteral("Independent instances, a whole number in [1, 1000000]. Default: %1.")
-               .arg(kDefaults.cpgs)},
+               .arg(defaults().cpgs)},
           threadsOption(),
           setOption(),
           helpOption()},
@@ -213,8 +218,8 @@ std::vector<CliCommandHelp> makeTable()
           {"--seeds", "A:B",
            QStringLiteral("Seeds A to B inclusive, whole numbers with 0 <= A <= B < A + 100000. "
                           "Default: %1:%2.")
-               .arg(kDefaults.seedFrom)
-               .arg(kDefaults.seedTo)},
+               .arg(defaults().seedFrom)
+               .arg(defaults().seedTo)},
           iterationsOption(),
           {"--every", "K",
            QStringLiteral("Check the gait every K iterations, a whole number >= 1. Default: "
@@ -228,13 +233,13 @@ std::vector<CliCommandHelp> makeTable()
 
 QString hyperparameterList()
 {
-    const gaitlab::Settings defaults;
+    const gaitlab::Settings settings;
     std::vector<std::pair<QString, QString>> items;
     for (const gaitlab::ParameterInfo &info : gaitlab::parameterTable())
         items.emplace_back(QString::fromUtf8(info.key),
                            QStringLiteral("%1, default %2: %3 (%4).")
                                .arg(QString::fromStdString(gaitlab::formatRange(info)),
-                                    number(defaults.*(info.field)),
+                                    number(settings.*(info.field)),
                                     QString::fromUtf8(info.description),
                                     QString::fromUtf8(info.equation)));
     return itemList(items);
