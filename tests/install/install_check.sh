@@ -120,7 +120,7 @@ complete_line() { # words...: prints the completions of the last word
 [ "$(complete_line gaitlab-cli learn --ite)" = --iterations ] || fail "completion: learn --ite"
 [ "$(complete_line gaitlab-cli walk --method '' | tr '\n' ' ')" = "plm snm " ] ||
     fail "completion: walk --method"
-[ "$(complete_line gaitlab-cli learn --dphi tr | sort | tr '\n' ' ')" = "transition tripod " ] ||
+[ "$(complete_line gaitlab-cli learn --dphi tr | sort | tr '\n' ' ')" = "transition tripod trot " ] ||
     fail "completion: learn --dphi tr -> $(complete_line gaitlab-cli learn --dphi tr)"
 [ "$(complete_line gaitlab-cli sweep --set eps_o)" = eps_out= ] || fail "completion: --set eps_o"
 complete_line gaitlab-cli sweep --st | grep -q . && fail "completion: sweep offers walk's --step-length"
