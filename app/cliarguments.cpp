@@ -232,9 +232,10 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             args.theta = *parsed;
         }
     }
-    if (!bodyCommand && (parser.isSet(legs) || parser.isSet(theta) || parser.isSet(failLeg)))
-        return fail(QStringLiteral("bench runs the thesis's six-leg instances; --legs, --theta "
-                                   "and --fail-leg are for learn, walk and sweep"));
+    if (!bodyCommand && (parser.isSet(gait) || parser.isSet(failLeg) || parser.isSet(failAt) ||
+                         parser.isSet(noAdapt)))
+        return fail(QStringLiteral("bench times --legs and --theta; --gait and failed legs are "
+                                   "for learn, walk and sweep"));
     for (const QString &leg : parser.values(failLeg)) {
         const auto number = parseCount(leg, 1, args.legs.count());
         if (!number)

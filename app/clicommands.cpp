@@ -185,7 +185,7 @@ int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
 {
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(args.cpgs));
     std::iota(seeds.begin(), seeds.end(), args.seed);
-    BatchRunner runner(args.method, args.settings, args.dphi, seeds, args.threads);
+    BatchRunner runner(args.method, args.settings, args.legs, gaitOf(args), seeds, args.threads);
     const auto start = std::chrono::steady_clock::now();
     runner.run(args.iterations);
     const double seconds =
@@ -195,6 +195,7 @@ int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
                              {"seconds", seconds},
                              {"ns_per_cpg_step", steps > 0 ? seconds * 1e9 / steps : 0.0},
                              {"cpgs", static_cast<qint64>(args.cpgs)},
+                             {"leg_count", args.legs.count()},
                              {"iterations", static_cast<qint64>(args.iterations)},
                              {"threads", runner.threads()}};
     out << QJsonDocument(report).toJson(QJsonDocument::Indented);

@@ -267,8 +267,12 @@ std::vector<CliCommandHelp> makeTable()
           helpOption()},
          true});
     for (CliCommandHelp &command : table) {
-        if (std::string(command.name) == "bench")
+        if (std::string(command.name) == "bench") { // a body to time, nothing that fails
+            const auto body = bodyOptions(false);
+            command.options.insert(command.options.end() - 1, body.begin(), body.begin() + 1);
+            command.options.insert(command.options.end() - 1, body.begin() + 2, body.begin() + 3);
             continue;
+        }
         const auto body = bodyOptions(std::string(command.name) == "sweep");
         command.options.insert(command.options.end() - 1, body.begin(), body.end()); // before -h
     }

@@ -29,7 +29,9 @@ expect_refused learn --legs 4 --fail-leg 1 --fail-leg 2 --fail-leg 3 --fail-leg 
 expect_refused learn --fail-at 100
 expect_refused learn --fail-leg 2 --fail-at 30000 --iterations 20000
 expect_refused sweep --dphi 1:2:1 --theta 0:7:1
-expect_refused bench --legs 8
+expect_refused bench --legs 5
+expect_refused bench --fail-leg 1
+expect_refused bench --gait tripod
 
 "$cli" learn --method plm --dphi transition --seed 3 --iterations 20000 \
     --trace "$work/trace.csv" --every 100 >"$work/out" 2>"$work/err"
