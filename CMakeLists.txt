@@ -29,6 +29,7 @@ qt_standard_project_setup()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(fileio)
 if(GAITLAB_BUILD_GUI)
     add_subdirectory(widgets)
 endif()

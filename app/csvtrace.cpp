@@ -6,28 +6,24 @@ bool CsvTrace::open(const QString &header, QTextStream &err)
 {
     if (!enabled())
         return true;
-    if (!m_file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        err << "error: cannot write trace '" << m_path << "': " << m_file.errorString() << "\n";
+    if (!m_file.open() || !m_file.write(header.toUtf8() + '\n')) {
+        err << "error: " << m_file.errorString() << "\n";
         return false;
     }
-    m_out.setDevice(&m_file);
-    m_out << header << "\n";
     return true;
 }
 
-void CsvTrace::write(const QString &row)
+bool CsvTrace::write(const QString &row)
 {
-    if (enabled())
-        m_out << row << "\n";
+    return !enabled() || m_file.write(row.toUtf8() + '\n');
 }
 
 bool CsvTrace::commit(QTextStream &err)
 {
     if (!enabled())
         return true;
-    m_out.flush();
     if (!m_file.commit()) {
-        err << "error: cannot write trace '" << m_path << "': " << m_file.errorString() << "\n";
+        err << "error: " << m_file.errorString() << "\n";
         return false;
     }
     return true;

@@ -1,10 +1,11 @@
 #pragma once
 
-#include <QSaveFile>
 #include <QString>
 #include <QTextStream>
 
-// The CSV trace of a gaitlab-cli run. Written through QSaveFile, so the file at the path is
+#include "atomicfile.h"
+
+// The CSV trace of a gaitlab-cli run. Written through AtomicFile, so the file at the path is
 // either the whole trace or whatever was there before. With an empty path it writes nothing.
 class CsvTrace
 {
@@ -14,12 +15,12 @@ public:
     bool enabled() const { return !m_path.isEmpty(); }
     // Opens the file and writes the header; on failure prints one "error: ..." line.
     bool open(const QString &header, QTextStream &err);
-    void write(const QString &row);
+    // False once a write failed (a full disk): the caller may stop early, commit() reports it.
+    bool write(const QString &row);
     // Moves the finished trace into place; on failure prints one "error: ..." line.
     bool commit(QTextStream &err);
 
 private:
     QString m_path;
-    QSaveFile m_file;
-    QTextStream m_out;
+    AtomicFile m_file;
 };

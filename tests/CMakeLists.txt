@@ -11,6 +11,7 @@ function(gaitlab_core_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(fileio)
 add_subdirectory(app)
 if(GAITLAB_BUILD_GUI)
     add_subdirectory(widgets)

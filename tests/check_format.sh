@@ -9,7 +9,7 @@ fi
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     files=$(git ls-files '*.cpp' '*.h')
 else
-    files=$(find app core widgets tests -name '*.cpp' -o -name '*.h')
+    files=$(find app core fileio widgets tests -name '*.cpp' -o -name '*.h')
 fi
 # shellcheck disable=SC2086
 if ! clang-format --dry-run --Werror $files; then

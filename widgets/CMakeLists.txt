@@ -21,5 +21,5 @@ add_library(gaitlab_widgets STATIC
     viewexporter.cpp viewexporter.h
 )
 target_include_directories(gaitlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitlab_widgets PUBLIC gaitlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)
+target_link_libraries(gaitlab_widgets PUBLIC gaitlab_core gaitlab_fileio Qt6::Widgets Qt6::Charts Qt6::Svg)
 target_compile_options(gaitlab_widgets PRIVATE -Wall -Wextra)

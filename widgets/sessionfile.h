@@ -39,7 +39,7 @@ public:
     static QByteArray toJson(const Session &session);
     // Validates everything; on refusal returns nullopt and sets *error (if given).
     static std::optional<Session> fromJson(const QByteArray &data, QString *error);
-    // QSaveFile: the old file stays intact unless the whole new one was written.
+    // AtomicFile: the old file stays intact unless the whole new one was written.
     static bool save(const QString &path, const Session &session, QString *error);
     // Refuses files over kMaxBytes before reading them.
     static std::optional<Session> load(const QString &path, QString *error);

@@ -1,6 +1,9 @@
 #include "viewexporter.h"
 
+#include "atomicfile.h"
+
 #include <QAbstractScrollArea>
+#include <QBuffer>
 #include <QContextMenuEvent>
 #include <QDir>
 #include <QFileDialog>
@@ -8,7 +11,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QWidget>
 
@@ -93,39 +95,38 @@ bool ViewExporter::savePng(QWidget *view, const QString &path, double scale, QSt
             *error = tr("the scale %1 is outside (0, 8]").arg(scale);
         return false;
     }
-    const QImage image = renderImage(view, scale);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
+    // Refused before rendering: a device is never replaced, and no work is wasted on it.
+    if (const QString refusal = AtomicFile::checkTarget(path); !refusal.isEmpty()) {
         if (error)
-            *error = file.errorString();
+            *error = refusal;
         return false;
     }
-    if (!image.save(&file, "PNG")) {
-        file.cancelWriting();
+    // Encoded in memory, so that every byte goes through AtomicFile's checked writes.
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!renderImage(view, scale).save(&buffer, "PNG")) {
         if (error)
             *error = tr("the PNG could not be encoded");
         return false;
     }
-    if (!file.commit()) {
-        if (error)
-            *error = file.errorString();
-        return false;
-    }
-    return true;
+    return AtomicFile::save(path, png, error);
 }
 
 bool ViewExporter::saveSvg(QWidget *view, const QString &path, QString *error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
+    if (const QString refusal = AtomicFile::checkTarget(path); !refusal.isEmpty()) {
         if (error)
-            *error = file.errorString();
+            *error = refusal;
         return false;
     }
+    QByteArray svg;
+    QBuffer buffer(&svg);
+    buffer.open(QIODevice::WriteOnly);
     {
         HiddenOverlays hidden(view);
         QSvgGenerator generator;
-        generator.setOutputDevice(&file);
+        generator.setOutputDevice(&buffer);
         generator.setSize(view->size());
         generator.setViewBox(QRect(QPoint(0, 0), view->size()));
         generator.setTitle(QStringLiteral("GaitLab"));
@@ -133,7 +134,6 @@ bool ViewExporter::saveSvg(QWidget *view, const QString &path, QString *error)
                                                                   : view->accessibleName());
         QPainter painter;
         if (!painter.begin(&generator)) {
-            file.cancelWriting();
             if (error)
                 *error = tr("the SVG painter could not start");
             return false;
@@ -142,12 +142,7 @@ bool ViewExporter::saveSvg(QWidget *view, const QString &path, QString *error)
                      QWidget::DrawWindowBackground | QWidget::DrawChildren);
         painter.end();
     }
-    if (!file.commit()) {
-        if (error)
-            *error = file.errorString();
-        return false;
-    }
-    return true;
+    return AtomicFile::save(path, svg, error);
 }
 
 void ViewExporter::exportPngInteractively(QWidget *view, const QString &baseName, QWidget *parent)
@@ -171,9 +166,7 @@ void ViewExporter::exportPngInteractively(QWidget *view, const QString &baseName
         return;
     QString error;
     if (!savePng(view, path, scale, &error))
-        QMessageBox::warning(
-            parent, tr("Export PNG"),
-            tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
+        QMessageBox::warning(parent, tr("Export PNG"), tr("Not exported: %1").arg(error));
 }
 
 void ViewExporter::exportSvgInteractively(QWidget *view, const QString &baseName, QWidget *parent)
@@ -187,7 +180,5 @@ void ViewExporter::exportSvgInteractively(QWidget *view, const QString &baseName
         return;
     QString error;
     if (!saveSvg(view, path, &error))
-        QMessageBox::warning(
-            parent, tr("Export SVG"),
-            tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
+        QMessageBox::warning(parent, tr("Export SVG"), tr("Not exported: %1").arg(error));
 }

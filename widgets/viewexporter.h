@@ -8,7 +8,7 @@ class QMenu;
 class QWidget;
 
 // Image export of any view: PNG at a chosen scale and SVG (vector, through QSvgGenerator),
-// written atomically with QSaveFile. attach() gives a view the context-menu entries.
+// written atomically through AtomicFile. attach() gives a view the context-menu entries.
 // Child widgets with the property "gaitlabExportHidden" set (overlay controls) are left out.
 class ViewExporter : public QObject
 {

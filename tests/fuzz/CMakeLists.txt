@@ -46,7 +46,7 @@ gaitlab_fuzz_target(fuzz_sessionfile
     ${PROJECT_SOURCE_DIR}/widgets/sessionfile.cpp ${PROJECT_SOURCE_DIR}/widgets/sessionfile.h
 )
 target_include_directories(fuzz_sessionfile PRIVATE ${PROJECT_SOURCE_DIR}/widgets)
-target_link_libraries(fuzz_sessionfile PRIVATE gaitlab_core Qt6::Core)
+target_link_libraries(fuzz_sessionfile PRIVATE gaitlab_core gaitlab_fileio Qt6::Core)
 
 gaitlab_fuzz_target(fuzz_cliarguments fuzz_cliarguments.cpp)
 target_link_libraries(fuzz_cliarguments PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)

@@ -1,5 +1,8 @@
+#include <sys/stat.h>
+
 #include <QBuffer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImageReader>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
@@ -67,6 +70,7 @@ private slots:
     void svgIsValid_data();
     void svgIsValid();
     void badPathOrScaleIsReported();
+    void devicesAreNeverReplaced();
 
 private:
     Simulation m_sim;
@@ -168,6 +172,27 @@ void TestViewExporter::badPathOrScaleIsReported()
     QVERIFY(
         !ViewExporter::saveSvg(&view, m_dir.filePath(QStringLiteral("no/such/dir/x.svg")), &error));
     QVERIFY(!error.isEmpty());
+}
+
+// Issue 10: an atomic save renames over its target, which would turn a FIFO or a device into
+// a regular file; such a target is refused and stays what it was.
+void TestViewExporter::devicesAreNeverReplaced()
+{
+    PhaseCircleView view;
+    view.setSimulation(&m_sim);
+    view.resize(200, 200);
+    const QString fifo = m_dir.filePath(QStringLiteral("fifo"));
+    QCOMPARE(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QString error;
+    QVERIFY(!ViewExporter::savePng(&view, fifo, 1.0, &error));
+    QCOMPARE(error, fifo + QStringLiteral(" is not a regular file"));
+    QVERIFY(!ViewExporter::saveSvg(&view, fifo, &error));
+    QCOMPARE(error, fifo + QStringLiteral(" is not a regular file"));
+    struct stat info;
+    QCOMPARE(stat(QFile::encodeName(fifo).constData(), &info), 0);
+    QVERIFY(S_ISFIFO(info.st_mode));
+    QVERIFY(!ViewExporter::savePng(&view, m_dir.path(), 1.0, &error));
+    QVERIFY(QFileInfo(m_dir.path()).isDir());
 }
 
 QTEST_MAIN(TestViewExporter)
