@@ -165,11 +165,21 @@ std::vector<SweepRow> GaitSweep::run(const Progress &progress, const std::atomic
         };
         if (m_spec.iterations == 0)
             measureLanes();
-        while (batch->iteration() < m_spec.iterations) {
-            const std::int64_t chunk =
-                std::min(m_spec.checkEvery, m_spec.iterations - batch->iteration());
+        // Counted here, not by the batch clock: that stops once every lane has diverged.
+        std::int64_t ran = 0;
+        while (ran < m_spec.iterations) {
+            std::int64_t chunk = std::min(m_spec.checkEvery, m_spec.iterations - ran);
             batch->run(chunk);
+            ran += chunk;
             measureLanes();
+            bool allDiverged = true;
+            for (std::size_t lane = 0; lane < unit.count && allDiverged; ++lane)
+                allDiverged = batch->divergence(lane).has_value();
+            if (allDiverged) {
+                // Nothing moves any more: the rows are final and the rest of the work is done.
+                chunk += m_spec.iterations - ran;
+                ran = m_spec.iterations;
+            }
             const std::int64_t work = chunk * static_cast<std::int64_t>(unit.count);
             const std::int64_t now = done.fetch_add(work) + work;
             if (progress)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <stdexcept>
 
 #include "gaitprobe.h"
 #include "gaitsweep.h"
@@ -138,6 +139,35 @@ TEST(GaitSweep, ReportsProgressAndHonoursCancel)
     const std::vector<SweepRow> rows = sweep.run({}, &cancel);
     EXPECT_TRUE(rows.empty());
     EXPECT_TRUE(sweep.wasCancelled());
+}
+
+// Issue 10: once every lane of a block has diverged the batch clock stops; the sweep must
+// still end, with diverged rows, and never report more work than it has. Progress past the
+// total throws, which ends a sweep that would otherwise spin for ever.
+TEST(GaitSweep, EndsWhenEveryLaneDiverged)
+{
+    for (const std::int64_t iterations : {1, 1000}) {
+        SweepSpec spec;
+        spec.method = Method::Snm;
+        spec.settings.dt = 0.5;
+        spec.dphis = {1.0};
+        spec.seedFrom = 1;
+        spec.seedTo = 3;
+        spec.iterations = iterations;
+        GaitSweep sweep(spec);
+        std::atomic<std::int64_t> last{0};
+        const std::vector<SweepRow> rows = sweep.run([&](std::int64_t done, std::int64_t total) {
+            if (done > total)
+                throw std::runtime_error("progress past the total");
+            last = std::max<std::int64_t>(last, done);
+        });
+        ASSERT_EQ(rows.size(), 3u);
+        for (const SweepRow &row : rows) {
+            EXPECT_TRUE(row.diverged);
+            EXPECT_FALSE(row.correct);
+        }
+        EXPECT_EQ(last.load(), 3 * iterations);
+    }
 }
 
 TEST(GaitSweep, DphiValuesIncludeBothEnds)
