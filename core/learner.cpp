@@ -1,7 +1,9 @@
 #include "learner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace gaitlab {
 
@@ -43,8 +45,42 @@ void Learner::reset(std::uint64_t seed)
     m_stateDirty = true;
 }
 
+std::string firstNonFiniteField(const LearnerState &state)
+{
+    const auto index = [](const char *name, int i) {
+        return std::string(name) + "[" + std::to_string(i) + "]";
+    };
+    const std::pair<const char *, double> scalars[] = {
+        {"time", state.time},   {"eta", state.eta},       {"epsSig", state.epsSig}, {"s", state.s},
+        {"sPrev", state.sPrev}, {"sPrev2", state.sPrev2}, {"sHat", state.sHat},     {"p", state.p},
+        {"a", state.a},         {"phiHat", state.phiHat}};
+    for (const auto &[name, value] : scalars)
+        if (!std::isfinite(value))
+            return name;
+    for (int k = 0; k < kCpgDim; ++k) {
+        if (!std::isfinite(state.y[k]))
+            return index("y", k);
+        if (!std::isfinite(state.wSig[k]))
+            return index("wSig", k);
+    }
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        for (int k = 0; k < kCpgDim; ++k)
+            if (!std::isfinite(state.w[leg][k]))
+                return index("w", leg) + "[" + std::to_string(k) + "]";
+        if (!std::isfinite(state.eps[leg]))
+            return index("eps", leg);
+        if (!std::isfinite(state.m[leg]))
+            return index("m", leg);
+        if (!std::isfinite(state.pulses[leg]))
+            return index("pulses", leg);
+    }
+    return std::string();
+}
+
 std::int64_t Learner::step(std::int64_t n)
 {
+    // Never past the last iteration a session file can hold.
+    n = std::min(n, kMaxIteration - iteration());
     std::int64_t done = 0;
     for (; done < n && !divergence(); ++done) {
         m_batch->step();
@@ -104,6 +140,16 @@ std::optional<std::string> Learner::restore(const LearnerState &state)
         ok = ok && finite(w);
     if (!ok)
         return std::string("the state holds a non-finite or negative value");
+    if (state.iteration > kMaxIteration)
+        return "the state's iteration " + std::to_string(state.iteration) +
+               " is above the largest, 2^53 = " + std::to_string(kMaxIteration);
+    // What follows from the state must be finite too, or it could not be saved again; tried
+    // on a scratch batch so that a refusal leaves this learner as it was.
+    const auto scratch = LearnerBatch::create(method(), 1, settings(), dphi());
+    scratch->setInstanceState(0, state);
+    const std::string field = firstNonFiniteField(scratch->instanceState(0));
+    if (!field.empty())
+        return "the state is so extreme that " + field + " is not finite";
     m_batch->setInstanceState(0, state);
     m_period.reset();
     m_stateDirty = true;

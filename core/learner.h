@@ -11,6 +11,13 @@
 
 namespace gaitlab {
 
+// The last iteration a learner reaches: integers beyond 2^53 are not exact in JSON (a session
+// file could not hold the state), and time = iteration * dt stops being exact too.
+constexpr std::int64_t kMaxIteration = std::int64_t(1) << 53;
+
+// The first field of state that is not finite ("phiHat", "w[2][0]"), empty if all are.
+std::string firstNonFiniteField(const LearnerState &state);
+
 // One CPG with one learner, the object a view or the CLI drives: validated settings and
 // dphi that can change between steps, the state after each step, the measured CPG period,
 // and a divergence report. Internally a LearnerBatch of one instance.
@@ -31,7 +38,8 @@ public:
     void reset(std::uint64_t seed);
     void reset() { reset(m_seed); }
 
-    // Steps up to n iterations; stops early once diverged. Returns the iterations advanced.
+    // Steps up to n iterations; stops early once diverged or at kMaxIteration. Returns the
+    // iterations advanced.
     std::int64_t step(std::int64_t n = 1);
 
     const LearnerState &state() const;
@@ -46,7 +54,9 @@ public:
     GaitMeasurement measureGait() const;
 
     void perturbCpg(const Vec4 &kick);
-    // Restores a full state (a session file); the state is validated to be finite first.
+    // Restores a full state (a session file). Refused, changing nothing, unless every field
+    // of the state and of what follows from it (phiHat, pulses, ...) is finite and the
+    // iteration is at most kMaxIteration.
     std::optional<std::string> restore(const LearnerState &state);
 
 private:

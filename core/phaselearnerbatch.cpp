@@ -11,7 +11,9 @@ namespace gaitlab {
 
 double estimatedPhase(double p)
 {
-    return wrapTwoPi(kTwoPi * (1.0 - p));
+    const double x = kTwoPi * (1.0 - p);
+    // A finite but huge p (a session file may hold one) overflows x and would wrap to NaN.
+    return std::isfinite(x) ? wrapTwoPi(x) : kTwoPi * ((1.0 - p) - std::floor(1.0 - p));
 }
 
 PhaseLearnerBatch::PhaseLearnerBatch(std::size_t instances, const Settings &settings, double dphi)

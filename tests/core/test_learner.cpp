@@ -136,3 +136,39 @@ TEST(Learner, SpecialNormOfADivergingCpgIsNamed)
     EXPECT_NE(learner.divergence()->quantity.find("special norm"), std::string::npos)
         << learner.divergence()->quantity;
 }
+
+// Issue 10: a state whose every field a session can hold must stay savable. A finite but huge
+// p used to give phiHat = NaN (2 pi (1 - p) overflowed), so the state read from a file, and
+// the last finite state after the divergence that followed, could not be written back.
+TEST(Learner, ExtremeFiniteStateStaysFiniteInEveryField)
+{
+    Learner learner(Method::Plm, Settings{}, kPi, 1);
+    learner.step(50);
+    LearnerState extreme = learner.state();
+    extreme.p = -1e308;
+    extreme.a = 1e300;
+    ASSERT_FALSE(learner.restore(extreme));
+    EXPECT_EQ(firstNonFiniteField(learner.state()), "");
+    EXPECT_TRUE(std::isfinite(learner.state().phiHat));
+    learner.step(1000);
+    EXPECT_EQ(firstNonFiniteField(learner.state()), "") << learner.state().phiHat;
+}
+
+// Issue 10: iterations beyond 2^53 cannot be written to a session file exactly; a learner
+// stops there and refuses a state past it.
+TEST(Learner, NeverStepsPast2To53)
+{
+    Learner learner(Method::Snm, Settings{}, kPi / 3.0, 2);
+    LearnerState state = learner.state();
+    state.iteration = kMaxIteration - 3;
+    state.time = static_cast<double>(state.iteration) * Settings{}.dt;
+    ASSERT_FALSE(learner.restore(state));
+    EXPECT_EQ(learner.step(10), 3);
+    EXPECT_EQ(learner.iteration(), kMaxIteration);
+    EXPECT_EQ(learner.step(10), 0);
+    state.iteration = kMaxIteration + 1;
+    const auto refusal = learner.restore(state);
+    ASSERT_TRUE(refusal);
+    EXPECT_NE(refusal->find("2^53"), std::string::npos) << *refusal;
+    EXPECT_EQ(learner.iteration(), kMaxIteration);
+}
