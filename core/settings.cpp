@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "legs.h"
@@ -81,6 +82,13 @@ const ParameterInfo *findParameter(const std::string &key)
     return nullptr;
 }
 
+std::string formatNumber(double value)
+{
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
+}
+
 std::string formatRange(const ParameterInfo &info)
 {
     std::ostringstream out;
@@ -94,7 +102,7 @@ std::optional<std::string> validate(const Settings &settings)
         const double value = settings.*info.field;
         if (!std::isfinite(value) || value < info.min || value > info.max) {
             std::ostringstream out;
-            out << info.key << " = " << value << " is outside the allowed range "
+            out << info.key << " = " << formatNumber(value) << " is outside the allowed range "
                 << formatRange(info);
             return out.str();
         }
@@ -104,9 +112,9 @@ std::optional<std::string> validate(const Settings &settings)
 
 std::optional<std::string> validateDphi(double dphi)
 {
-    if (!std::isfinite(dphi) || dphi <= 0.0 || dphi > kPi + 1e-12) {
+    if (!std::isfinite(dphi) || dphi <= 0.0 || dphi > kPi) {
         std::ostringstream out;
-        out << "dphi = " << dphi << " is outside the allowed range (0, pi]";
+        out << "dphi = " << formatNumber(dphi) << " is outside the allowed range (0, pi]";
         return out.str();
     }
     return std::nullopt;
@@ -124,12 +132,56 @@ std::optional<double> parseNumber(const std::string &text)
     const auto [end, error] = std::from_chars(first, last, value);
     if (first == last || end != last)
         return std::nullopt;
-    if (error ==
-        std::errc::result_out_of_range) // 1e400: say it is out of range, not "not a number"
-        return text.find('-') == std::string::npos ? HUGE_VAL : -HUGE_VAL;
+    if (error == std::errc::result_out_of_range) { // say it is out of range, not "not a number"
+        const bool negative = *first == '-';
+        if (underflows(text))
+            return negative ? -0.0 : 0.0;
+        return negative ? -HUGE_VAL : HUGE_VAL;
+    }
     if (error != std::errc())
         return std::nullopt;
     return value;
+}
+
+bool underflows(const std::string &text)
+{
+    // The decimal exponent of the first non-zero digit: negative and out of range is tiny.
+    std::size_t i = text.find_first_not_of("+-");
+    if (i == std::string::npos)
+        return false;
+    long long position = 0; // of the first non-zero digit, relative to the decimal point
+    bool seenPoint = false, seenDigit = false, nonZero = false;
+    long long digitsBeforePoint = 0, zerosAfterPoint = 0;
+    for (; i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.');
+         ++i) {
+        if (text[i] == '.') {
+            seenPoint = true;
+            continue;
+        }
+        seenDigit = true;
+        if (!seenPoint && (nonZero || text[i] != '0'))
+            ++digitsBeforePoint;
+        if (text[i] != '0')
+            nonZero = true;
+        else if (seenPoint && !nonZero)
+            ++zerosAfterPoint;
+    }
+    if (!seenDigit || !nonZero)
+        return false;
+    position = digitsBeforePoint > 0 ? digitsBeforePoint : -zerosAfterPoint;
+    long long exponent = 0;
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+        const char *begin = text.data() + i + 1;
+        if (*begin == '+')
+            ++begin;
+        const auto [end, error] = std::from_chars(begin, text.data() + text.size(), exponent);
+        if (error == std::errc::result_out_of_range)
+            return *begin == '-';
+        if (error != std::errc() || end != text.data() + text.size())
+            return false;
+    }
+    // Below about 4.9e-324 a double is zero; overflow is far above this.
+    return position + exponent < -300;
 }
 
 std::optional<double> parseDphi(const std::string &text)
@@ -164,7 +216,9 @@ std::optional<double> parseDphi(const std::string &text)
             return std::nullopt;
         divisor = *parsed;
     }
-    return factor * kPi / divisor;
+    // 3pi/3 is pi; the arithmetic may land an ulp above, which the range would refuse.
+    const double value = factor * kPi / divisor;
+    return std::abs(value - kPi) <= 4.0 * std::numeric_limits<double>::epsilon() ? kPi : value;
 }
 
 } // namespace gaitlab

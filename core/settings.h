@@ -73,7 +73,14 @@ std::optional<std::string> validateDphi(double dphi);
 std::optional<double> parseDphi(const std::string &text);
 
 // Parses a whole-string finite or non-finite double ("nan" parses, so validation can name it).
+// Too large a magnitude gives +-inf (refused as out of range), too small one +-0.
 std::optional<double> parseNumber(const std::string &text);
+// Whether text is a number whose magnitude is too small for a double (1e-400): parseNumber
+// makes it 0, which a message should not call the user's value.
+bool underflows(const std::string &text);
+
+// The shortest text that reads back as value: 0.50000001, never a rounded 0.5.
+std::string formatNumber(double value);
 
 std::string formatRange(const ParameterInfo &info);
 

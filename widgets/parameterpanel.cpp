@@ -122,7 +122,8 @@ QWidget *ParameterPanel::buildLearnerGroup()
             m_simulation->setMethod(Method(m_method->itemData(index).toInt()));
     });
     connect(m_dphiSlider, &QSlider::valueChanged, this,
-            [this](int value) { applyDphi(kPi * value / kDphiSteps); });
+            // The right end is pi exactly; pi * n / n may round an ulp above the range.
+            [this](int value) { applyDphi(value == kDphiSteps ? kPi : kPi * value / kDphiSteps); });
     connect(m_dphiBox, &QDoubleSpinBox::valueChanged, this,
             [this](double value) { applyDphi(value); });
     connect(m_seed, &QLineEdit::returnPressed, this, [this] {
