@@ -8,11 +8,12 @@ target_link_libraries(gaitlab_cliparse PUBLIC gaitlab_core Qt6::Core)
 qt_add_executable(gaitlab-cli
     clicommands.cpp clicommands.h
     climain.cpp
+    cliprogress.cpp cliprogress.h
     clisweep.cpp
     csvtrace.cpp csvtrace.h
     cliwalk.cpp
 )
-target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)
+target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core gaitlab_fileio Qt6::Core)
 set_target_properties(gaitlab-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
 
 # The window (issue 4): the main window is a library so that the widget tests drive it too.

@@ -31,6 +31,56 @@ std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, st
     return value;
 }
 
+// A whole number in [0, 2^64 - 1], digits only: the seed range of the window and the
+// session files too.
+std::optional<std::uint64_t> parseSeed(const QString &text)
+{
+    if (text.isEmpty() || text.size() > 20)
+        return std::nullopt;
+    for (QChar c : text)
+        if (c < QLatin1Char('0') || c > QLatin1Char('9'))
+            return std::nullopt;
+    bool ok = false;
+    const qulonglong value = text.toULongLong(&ok);
+    if (!ok)
+        return std::nullopt;
+    return value;
+}
+
+// Which options each command reads; any other is refused rather than silently ignored.
+const QStringList &optionsOf(const QString &command)
+{
+    static const QStringList learn{"method", "dphi", "seed", "iterations", "set", "trace", "every"};
+    static const QStringList walk{"method", "dphi",    "seed",        "iterations",
+                                  "set",    "seconds", "step-length", "disable-leg",
+                                  "ideal",  "trace",   "every"};
+    static const QStringList bench{"method", "dphi", "seed",   "iterations",
+                                   "set",    "cpgs", "threads"};
+    static const QStringList sweep{"method", "dphi",  "seeds",  "iterations",
+                                   "set",    "every", "threads"};
+    return command == "learn"   ? learn
+           : command == "walk"  ? walk
+           : command == "bench" ? bench
+                                : sweep;
+}
+
+// instances * iterations within kMaxCliWork, in checked arithmetic; else the refusal.
+QString checkWork(const QString &what, std::int64_t instances, std::int64_t iterations)
+{
+    std::int64_t work = 0;
+    if (!__builtin_mul_overflow(instances, iterations, &work) && work <= kMaxCliWork)
+        return QString();
+    const double estimate = static_cast<double>(instances) * static_cast<double>(iterations);
+    return QStringLiteral("%1: %2 instances x %3 iterations = %4 instance-iterations is more "
+                          "than the limit of %5 (about %6 hours at 25 ns each)")
+        .arg(what)
+        .arg(instances)
+        .arg(iterations)
+        .arg(estimate, 0, 'g', 3)
+        .arg(static_cast<double>(kMaxCliWork), 0, 'g', 3)
+        .arg(estimate * 25e-9 / 3600.0, 0, 'g', 3);
+}
+
 std::optional<double> parseDphiText(const QString &text, QString *error)
 {
     const auto value = gaitlab::parseDphi(text.toStdString());
@@ -106,6 +156,15 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         result.error = message;
         return result;
     };
+    // The last of two values would win silently; --set and --disable-leg may repeat.
+    for (const QString &name : parser.optionNames()) {
+        if (name == "h" || name == "help")
+            continue;
+        if (!optionsOf(args.command).contains(name))
+            return fail(QStringLiteral("--%1 does not apply to %2").arg(name, args.command));
+        if (name != "set" && name != "disable-leg" && parser.optionNames().count(name) > 1)
+            return fail(QStringLiteral("--%1 is given more than once").arg(name));
+    }
 
     if (parser.isSet(method)) {
         const auto parsed = gaitlab::parseMethod(parser.value(method).toStdString());
@@ -129,6 +188,11 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             if (!step || !std::isfinite(*step) || *step <= 0.0)
                 return fail(
                     QStringLiteral("--dphi STEP '%1' must be a positive number").arg(parts[2]));
+            // Sweep values are rounded to 12 decimals (GaitSweep::dphiValues).
+            if (*from < 1e-12 || *step < 1e-12)
+                return fail(QStringLiteral("--dphi FROM and STEP must be at least 1e-12, the "
+                                           "resolution of a sweep; got '%1'")
+                                .arg(parser.value(dphi)));
             if (*to < *from)
                 return fail(QStringLiteral("--dphi TO must not be below FROM"));
             if ((*to - *from) / *step > 10000.0)
@@ -148,22 +212,23 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     }
     constexpr std::int64_t maxCount = std::numeric_limits<std::int64_t>::max() / 4;
     if (parser.isSet(seed)) {
-        const auto parsed =
-            parseCount(parser.value(seed), 0, std::numeric_limits<std::int64_t>::max());
+        const auto parsed = parseSeed(parser.value(seed));
         if (!parsed)
-            return fail(QStringLiteral("--seed '%1' must be a whole number in [0, 2^63)")
-                            .arg(parser.value(seed)));
-        args.seed = static_cast<std::uint64_t>(*parsed);
+            return fail(
+                QStringLiteral("--seed '%1' must be a whole number in [0, 18446744073709551615]")
+                    .arg(parser.value(seed)));
+        args.seed = *parsed;
     }
     if (parser.isSet(seeds)) {
         const QStringList parts = parser.value(seeds).split(':');
-        const auto from = parts.size() == 2 ? parseCount(parts[0], 0, maxCount) : std::nullopt;
-        const auto to = parts.size() == 2 ? parseCount(parts[1], 0, maxCount) : std::nullopt;
+        const auto from = parts.size() == 2 ? parseSeed(parts[0]) : std::nullopt;
+        const auto to = parts.size() == 2 ? parseSeed(parts[1]) : std::nullopt;
         if (!from || !to || *to < *from || *to - *from >= 100000)
-            return fail(QStringLiteral("--seeds '%1' must be A:B with 0 <= A <= B < A + 100000")
+            return fail(QStringLiteral("--seeds '%1' must be A:B with 0 <= A <= B < A + 100000 "
+                                       "and B <= 18446744073709551615")
                             .arg(parser.value(seeds)));
-        args.seedFrom = static_cast<std::uint64_t>(*from);
-        args.seedTo = static_cast<std::uint64_t>(*to);
+        args.seedFrom = *from;
+        args.seedTo = *to;
     }
     if (parser.isSet(iterations)) {
         const auto parsed = parseCount(parser.value(iterations), 0, 10'000'000'000LL);
@@ -178,6 +243,7 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             return fail(QStringLiteral("--every '%1' must be a whole number >= 1")
                             .arg(parser.value(every)));
         args.every = *parsed;
+        args.checkEvery = *parsed;
     }
     if (parser.isSet(cpgs)) {
         const auto parsed = parseCount(parser.value(cpgs), 1, 1'000'000);
@@ -210,14 +276,20 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     for (const QString &leg : parser.values(disableLeg)) {
         if (!parseCount(leg, 1, 6))
             return fail(QStringLiteral("--disable-leg '%1' must be a leg number 1-6").arg(leg));
+        if (args.disabledLegs.contains(leg))
+            return fail(QStringLiteral("--disable-leg %1 is given more than once").arg(leg));
         args.disabledLegs.append(leg);
     }
     args.idealPhases = parser.isSet(ideal);
+    QStringList keysSet;
     for (const QString &assignment : parser.values(set)) {
         const int equals = assignment.indexOf('=');
         if (equals <= 0)
             return fail(QStringLiteral("--set '%1' must be KEY=VALUE").arg(assignment));
         const QString key = assignment.left(equals);
+        if (keysSet.contains(key))
+            return fail(QStringLiteral("--set %1 is given more than once").arg(key));
+        keysSet << key;
         const gaitlab::ParameterInfo *info = gaitlab::findParameter(key.toStdString());
         if (!info) {
             QStringList keys;
@@ -226,10 +298,16 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             return fail(QStringLiteral("--set: unknown key '%1'; known keys: %2")
                             .arg(key, keys.join(", ")));
         }
-        const auto value = gaitlab::parseNumber(assignment.mid(equals + 1).toStdString());
+        const std::string text = assignment.mid(equals + 1).toStdString();
+        const auto value = gaitlab::parseNumber(text);
         if (!value)
             return fail(QStringLiteral("--set %1: '%2' is not a number")
                             .arg(key, assignment.mid(equals + 1)));
+        if (gaitlab::underflows(text))
+            return fail(QStringLiteral("--set %1: '%2' is too small for a double (it underflows "
+                                       "to 0); the range is %3")
+                            .arg(key, assignment.mid(equals + 1),
+                                 QString::fromStdString(gaitlab::formatRange(*info))));
         args.settings.*(info->field) = *value;
     }
     if (const auto problem = gaitlab::validate(args.settings))
@@ -238,6 +316,25 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         if (parser.value(trace).isEmpty())
             return fail(QStringLiteral("--trace needs a file name"));
         args.tracePath = parser.value(trace);
+    }
+    if (args.command == "bench") {
+        if (args.seed >
+            std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(args.cpgs - 1))
+            return fail(QStringLiteral("--seed %1 + --cpgs %2 runs past the largest seed, "
+                                       "18446744073709551615")
+                            .arg(args.seed)
+                            .arg(args.cpgs));
+        if (const QString refusal = checkWork("bench", args.cpgs, args.iterations);
+            !refusal.isEmpty())
+            return fail(refusal);
+    }
+    if (args.command == "sweep") {
+        const auto values = static_cast<std::int64_t>(
+            std::floor((args.dphiTo - args.dphiFrom) / args.dphiStep + 1e-9) + 1.0);
+        const auto seedCount = static_cast<std::int64_t>(args.seedTo - args.seedFrom + 1);
+        if (const QString refusal = checkWork("sweep", values * seedCount, args.iterations);
+            !refusal.isEmpty())
+            return fail(refusal);
     }
     result.arguments = args;
     return result;

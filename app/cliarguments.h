@@ -21,6 +21,7 @@ struct CliArguments
     gaitlab::Settings settings;
     QString tracePath;
     std::int64_t every = 1;
+    std::int64_t checkEvery = 100; // sweep: --every K, the gait checkpoint spacing
     double seconds = 30.0;
     std::int64_t cpgs = 64;
     int threads = 1;
@@ -39,6 +40,10 @@ struct CliParseResult
     QString error;    // set when arguments is empty and the input was bad
     QString helpText; // set for --help
 };
+
+// The most instance-iterations a bench or a sweep may ask for: about 40 minutes on one
+// thread at 25 ns each. More is refused with the estimate rather than left to run for hours.
+constexpr std::int64_t kMaxCliWork = 100'000'000'000LL;
 
 // arguments excludes the program name.
 CliParseResult parseCliArguments(const QStringList &arguments);

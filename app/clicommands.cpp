@@ -5,9 +5,11 @@
 #include <QJsonObject>
 
 #include <chrono>
+#include <limits>
 #include <numeric>
 
 #include "batchrunner.h"
+#include "cliprogress.h"
 #include "csvtrace.h"
 #include "learner.h"
 #include "statecsv.h"
@@ -16,36 +18,13 @@ using namespace gaitlab;
 
 namespace {
 
-// Progress on stderr in tenths, only for runs long enough to need it.
-class Progress
-{
-public:
-    Progress(QTextStream &err, std::int64_t total) : m_err(err), m_total(total) {}
-    void update(std::int64_t done)
-    {
-        if (m_total < 1'000'000)
-            return;
-        const std::int64_t tenth = done * 10 / m_total;
-        if (tenth > m_lastTenth) {
-            m_lastTenth = tenth;
-            m_err << "progress: " << tenth * 10 << "% (" << done << "/" << m_total << ")\n";
-            m_err.flush();
-        }
-    }
-
-private:
-    QTextStream &m_err;
-    std::int64_t m_total;
-    std::int64_t m_lastTenth = 0;
-};
-
 QJsonObject learnReport(const CliArguments &args, const Learner &learner)
 {
     const GaitMeasurement gait = learner.measureGait();
     const LearnerState &state = learner.state();
     QJsonObject report{{"method", methodName(args.method)},
                        {"dphi", args.dphi},
-                       {"seed", static_cast<qint64>(args.seed)},
+                       {"seed", seedJson(args.seed)},
                        {"iterations", static_cast<qint64>(learner.iteration())},
                        {"period", gait.period},
                        {"gait_error", gait.gaitError},
@@ -74,6 +53,13 @@ QJsonObject learnReport(const CliArguments &args, const Learner &learner)
 
 } // namespace
 
+QJsonValue seedJson(std::uint64_t seed)
+{
+    if (seed <= static_cast<std::uint64_t>(std::numeric_limits<qint64>::max()))
+        return static_cast<qint64>(seed);
+    return QString::number(seed);
+}
+
 QJsonObject divergenceJson(const Divergence &divergence)
 {
     return QJsonObject{{"quantity", QString::fromStdString(divergence.quantity)},
@@ -87,7 +73,7 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     if (!trace.open(QString::fromStdString(stateCsvHeader()), err))
         return CliBadArguments;
     trace.write(QString::fromStdString(stateCsvRow(learner.state())));
-    Progress progress(err, args.iterations);
+    CliProgress progress(err, args.iterations);
     const std::int64_t chunk = args.tracePath.isEmpty() ? 10000 : args.every;
     std::int64_t traced = 0;
     while (learner.iteration() < args.iterations && !learner.divergence()) {
@@ -98,12 +84,13 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
         if (trace.enabled() && learner.iteration() != traced &&
             (learner.iteration() % args.every == 0 || last)) {
             traced = learner.iteration();
-            trace.write(QString::fromStdString(stateCsvRow(learner.state())));
+            if (!trace.write(QString::fromStdString(stateCsvRow(learner.state()))))
+                break; // commit() reports why
         }
         progress.update(learner.iteration());
     }
     if (!trace.commit(err))
-        return CliInternalError;
+        return CliCannotWrite;
     out << QJsonDocument(learnReport(args, learner)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)
@@ -114,7 +101,7 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     return CliOk;
 }
 
-int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
+int runBench(const CliArguments &args, QTextStream &out, QTextStream &err)
 {
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(args.cpgs));
     std::iota(seeds.begin(), seeds.end(), args.seed);
@@ -130,6 +117,26 @@ int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
                              {"cpgs", static_cast<qint64>(args.cpgs)},
                              {"iterations", static_cast<qint64>(args.iterations)},
                              {"threads", runner.threads()}};
+    // A bench whose instances diverged timed something else than learning: say so (SPEC §11).
+    std::int64_t diverged = 0;
+    std::optional<Divergence> first;
+    for (std::size_t i = 0; i < runner.size(); ++i)
+        if (const auto &divergence = runner.divergence(i)) {
+            ++diverged;
+            if (!first)
+                first = *divergence;
+        }
+    if (first) {
+        QJsonObject withDivergence = report;
+        QJsonObject divergence = divergenceJson(*first);
+        divergence["instances"] = static_cast<qint64>(diverged);
+        withDivergence["diverged"] = divergence;
+        out << QJsonDocument(withDivergence).toJson(QJsonDocument::Indented);
+        err << "error: " << diverged << " of " << args.cpgs << " instances diverged ("
+            << QString::fromStdString(first->quantity) << " became non-finite at iteration "
+            << first->iteration << "; try a smaller dt)\n";
+        return CliDiverged;
+    }
     out << QJsonDocument(report).toJson(QJsonDocument::Indented);
     return CliOk;
 }

@@ -33,8 +33,7 @@ int runSweep(const CliArguments &args, QTextStream &out, QTextStream &err)
     spec.seedFrom = args.seedFrom;
     spec.seedTo = args.seedTo;
     spec.iterations = args.iterations;
-    // --every K sets the checkpoint spacing; its default of 1 (made for traces) means 100 here.
-    spec.checkEvery = args.every > 1 ? args.every : 100;
+    spec.checkEvery = args.checkEvery;
     spec.threads = args.threads;
     for (double dphi : spec.dphis)
         if (const auto error = validateDphi(dphi)) {

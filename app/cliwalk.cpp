@@ -4,9 +4,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 
 #include "clicommands.h"
+#include "cliprogress.h"
 #include "csvtrace.h"
 #include "hexapodwalk.h"
 #include "learner.h"
@@ -61,7 +63,7 @@ QJsonObject walkReport(const CliArguments &args, const Learner &learner, const H
     }
     QJsonObject report{{"method", methodName(args.method)},
                        {"dphi", args.dphi},
-                       {"seed", static_cast<qint64>(args.seed)},
+                       {"seed", seedJson(args.seed)},
                        {"iterations", static_cast<qint64>(args.iterations)},
                        {"gait", args.idealPhases ? "ideal" : "learned"},
                        {"period", learner.learnedPeriod()},
@@ -121,16 +123,24 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
         return CliBadArguments;
     trace.write(traceRow(walk.world()));
 
-    learner.step(args.iterations);
     const auto total = static_cast<std::int64_t>(walkIterations);
+    // Learning and walking both count: a long walk (--seconds 1e6) says how far it is.
+    CliProgress progress(err, args.iterations + total);
+    while (learner.iteration() < args.iterations && !learner.divergence()) {
+        learner.step(std::min<std::int64_t>(10000, args.iterations - learner.iteration()));
+        progress.update(learner.iteration());
+    }
     for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
         if (!walk.step(learner))
             break;
-        if (trace.enabled() && walk.world().iteration() % args.every == 0)
-            trace.write(traceRow(walk.world()));
+        if (i % 1024 == 0)
+            progress.update(args.iterations + i);
+        if (trace.enabled() && walk.world().iteration() % args.every == 0 &&
+            !trace.write(traceRow(walk.world())))
+            break; // commit() reports why
     }
     if (!trace.commit(err))
-        return CliInternalError;
+        return CliCannotWrite;
     out << QJsonDocument(walkReport(args, learner, walk)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)

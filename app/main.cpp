@@ -1,6 +1,7 @@
 // gaitlab: the GaitLab window.
 //   gaitlab [--method plm|snm] [--dphi VALUE] [--seed N] [--speed F] [--run]
 //   gaitlab --screenshot FILE.png [--method …] [--dphi …] [--iterations N] [--size WxH]
+#include <algorithm>
 #include <cstdio>
 
 #include <QApplication>
@@ -8,6 +9,7 @@
 #include <QRegularExpression>
 #include <QTimer>
 
+#include "atomicfile.h"
 #include "mainwindow.h"
 #include "settings.h"
 #include "simulation.h"
@@ -62,7 +64,16 @@ int main(int argc, char *argv[])
         QStringLiteral("Window size for the screenshot, WxH (default 1600x1000)."),
         QStringLiteral("WxH"), QStringLiteral("1600x1000"));
     parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size});
-    parser.process(app);
+    // parse(), not process(): a bad command line exits 2 with one "error:" line, like the CLI.
+    if (!parser.parse(QApplication::arguments()))
+        return fail(parser.errorText());
+    if (parser.isSet(QStringLiteral("help")))
+        parser.showHelp(0);
+    if (parser.isSet(QStringLiteral("version")))
+        parser.showVersion();
+    for (const QString &name : parser.optionNames())
+        if (parser.optionNames().count(name) > 1)
+            return fail(QStringLiteral("--%1 is given more than once").arg(name));
     if (!parser.positionalArguments().isEmpty())
         return fail(
             QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
@@ -95,11 +106,15 @@ int main(int argc, char *argv[])
         changed = true;
     }
     if (parser.isSet(seed)) {
-        bool ok = false;
+        // Digits only, the range of gaitlab-cli and of the session files.
+        bool ok = QRegularExpression(QStringLiteral("^[0-9]{1,20}$"))
+                      .match(parser.value(seed))
+                      .hasMatch();
         session.seed = parser.value(seed).toULongLong(&ok);
         if (!ok)
-            return fail(
-                QStringLiteral("--seed must be a whole number, not '%1'").arg(parser.value(seed)));
+            return fail(QStringLiteral("--seed must be a whole number in [0, "
+                                       "18446744073709551615], not '%1'")
+                            .arg(parser.value(seed)));
         changed = true;
     }
     if (changed) {
@@ -118,27 +133,52 @@ int main(int argc, char *argv[])
         window.simulation()->setSpeed(factor);
     }
 
+    if (!shooting)
+        for (const QCommandLineOption *only : {&iterations, &size})
+            if (parser.isSet(*only))
+                return fail(QStringLiteral("--%1 applies to --screenshot only")
+                                .arg(only->names().constLast()));
     if (shooting) {
         const QRegularExpressionMatch match =
             QRegularExpression(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$")).match(parser.value(size));
-        if (!match.hasMatch())
-            return fail(QStringLiteral("--size must be WxH in pixels, e.g. 1600x1000"));
+        // Larger images crash Qt's painter or take gigabytes (99999x99999 is 37 GB).
+        constexpr int kMaxSide = 8192;
+        if (!match.hasMatch() || match.captured(1).toInt() < 100 ||
+            match.captured(2).toInt() < 100 || match.captured(1).toInt() > kMaxSide ||
+            match.captured(2).toInt() > kMaxSide)
+            return fail(QStringLiteral("--size must be WxH in pixels, each from 100 to %1, e.g. "
+                                       "1600x1000; not '%2'")
+                            .arg(kMaxSide)
+                            .arg(parser.value(size)));
         bool ok = false;
         const qlonglong count = parser.value(iterations).toLongLong(&ok);
-        if (!ok || count < 0)
-            return fail(QStringLiteral("--iterations must be a whole number >= 0"));
+        // The range of gaitlab-cli learn (about 40 minutes at 250 ns a step).
+        constexpr qlonglong kMaxIterations = 10'000'000'000LL;
+        if (!ok || count < 0 || count > kMaxIterations)
+            return fail(QStringLiteral("--iterations must be a whole number in [0, 1e10], not "
+                                       "'%1'")
+                            .arg(parser.value(iterations)));
+        // Refused before any work: a device is never replaced.
+        if (const QString refusal = AtomicFile::checkTarget(parser.value(screenshot));
+            !refusal.isEmpty())
+            return fail(refusal);
         window.resize(match.captured(1).toInt(), match.captured(2).toInt());
         window.show();
         QApplication::processEvents();
-        window.simulation()->step(count);
+        for (qlonglong done = 0; done < count;) {
+            const qlonglong chunk = std::min<qlonglong>(count - done, 1'000'000);
+            window.simulation()->step(chunk);
+            done += chunk;
+            if (count >= 10'000'000)
+                std::fprintf(stderr, "progress: %lld/%lld iterations\n", done, count);
+        }
         window.resize(match.captured(1).toInt(), match.captured(2).toInt());
         QApplication::processEvents();
         window.refreshViews();
         QApplication::processEvents();
         QString error;
         if (!ViewExporter::savePng(&window, parser.value(screenshot), 1.0, &error))
-            return fail(
-                QStringLiteral("could not write %1: %2").arg(parser.value(screenshot), error));
+            return fail(error);
         if (const auto &divergence = window.simulation()->divergence())
             std::fprintf(stderr, "gaitlab: %s\n",
                          qPrintable(window.simulation()->divergenceMessage()));

@@ -10,7 +10,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -18,6 +17,9 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
+#include "atomicfile.h"
 #include "autosave.h"
 #include "gaitdiagram.h"
 #include "hexapodview.h"
@@ -363,8 +365,7 @@ bool MainWindow::saveSession(const QString &path, QString *error)
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
         return true;
     }
-    const QString message =
-        tr("Could not save %1: %2").arg(QDir::toNativeSeparators(path), problem);
+    const QString message = tr("The session was not saved: %1").arg(problem);
     showProblem(message);
     if (error)
         *error = message;
@@ -373,25 +374,16 @@ bool MainWindow::saveSession(const QString &path, QString *error)
 
 bool MainWindow::exportTraces(const QString &path, QString *error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error)
-            *error = file.errorString();
-        return false;
-    }
+    AtomicFile file(path);
+    bool ok = file.open() && file.write(QByteArray::fromStdString(stateCsvHeader()) + '\n');
     const auto &trace = m_simulation->trace();
-    file.write(QByteArray::fromStdString(stateCsvHeader()));
-    file.write("\n");
-    for (std::size_t i = 0; i < trace.size(); ++i) {
-        file.write(QByteArray::fromStdString(stateCsvRow(trace.at(i))));
-        file.write("\n");
-    }
-    if (!file.commit()) {
-        if (error)
-            *error = file.errorString();
-        return false;
-    }
-    return true;
+    for (std::size_t i = 0; ok && i < trace.size(); ++i)
+        ok = file.write(QByteArray::fromStdString(stateCsvRow(trace.at(i))) + '\n');
+    if (ok && file.commit())
+        return true;
+    if (error)
+        *error = file.errorString();
+    return false;
 }
 
 void MainWindow::openSessionInteractively()
@@ -434,7 +426,7 @@ void MainWindow::exportTracesInteractively()
         return;
     QString error;
     if (!exportTraces(path, &error))
-        showProblem(tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), error));
+        showProblem(tr("The traces were not exported: %1").arg(error));
     else
         statusBar()->showMessage(tr("Wrote the last %1 iterations to %2")
                                      .arg(m_simulation->trace().size())
@@ -463,9 +455,19 @@ void MainWindow::restorePersistentState()
     m_top->restoreState(settings.value(QStringLiteral("window/top")).toByteArray());
     m_bottom->restoreState(settings.value(QStringLiteral("window/bottom")).toByteArray());
     m_bottomRight->restoreState(settings.value(QStringLiteral("window/bottomRight")).toByteArray());
-    m_limitCycle->setProjection(LimitCycleView::Projection(
-        std::clamp(settings.value(QStringLiteral("view/projection"), 0).toInt(), 0,
-                   int(LimitCycleView::ProjectionCount) - 1)));
+    // Every stored value is checked: the file is outside input (edited by hand, written by
+    // another version); a value that does not read back or lies outside its range is dropped.
+    const auto storedNumber = [&settings](const QString &key, double fallback, double min,
+                                          double max) {
+        const QVariant stored = settings.value(key);
+        bool ok = false;
+        const double value = stored.toDouble(&ok);
+        return stored.isValid() && ok && std::isfinite(value) && value >= min && value <= max
+                   ? value
+                   : fallback;
+    };
+    m_limitCycle->setProjection(LimitCycleView::Projection(int(storedNumber(
+        QStringLiteral("view/projection"), 0, 0, int(LimitCycleView::ProjectionCount) - 1))));
 
     // The last learner set-up (not its state: that is what sessions and autosave are for).
     Session session = currentSession();
@@ -476,19 +478,22 @@ void MainWindow::restorePersistentState()
                         .toStdString());
     if (method)
         session.method = *method;
-    session.dphi = settings.value(QStringLiteral("learner/dphi"), session.dphi).toDouble();
-    session.seed =
-        settings.value(QStringLiteral("learner/seed"), qulonglong(session.seed)).toULongLong();
+    const double dphi = storedNumber(QStringLiteral("learner/dphi"), session.dphi, 0.0, kPi);
+    if (!validateDphi(dphi))
+        session.dphi = dphi;
+    bool seedOk = false;
+    const qulonglong seed = settings.value(QStringLiteral("learner/seed")).toULongLong(&seedOk);
+    if (seedOk)
+        session.seed = seed;
     for (const ParameterInfo &info : parameterTable())
         session.settings.*info.field =
-            settings
-                .value(QStringLiteral("learner/settings/%1").arg(QString::fromUtf8(info.key)),
-                       session.settings.*info.field)
-                .toDouble();
+            storedNumber(QStringLiteral("learner/settings/%1").arg(QString::fromUtf8(info.key)),
+                         session.settings.*info.field, info.min, info.max);
     QString error;
     if (!applySession(session, &error))
         statusBar()->showMessage(tr("The stored settings were not used: %1").arg(error), 8000);
-    m_simulation->setSpeed(settings.value(QStringLiteral("run/speed"), 1.0).toDouble());
+    m_simulation->setSpeed(storedNumber(QStringLiteral("run/speed"), 1.0, Simulation::kMinSpeed,
+                                        Simulation::kMaxSpeed));
 }
 
 void MainWindow::savePersistentState() const
@@ -511,7 +516,7 @@ void MainWindow::savePersistentState() const
     settings.setValue(QStringLiteral("run/speed"), m_simulation->speed());
 }
 
-void MainWindow::startAutosave()
+Autosave *MainWindow::autosave()
 {
     if (!m_autosave) {
         m_autosave = new Autosave(this);
@@ -519,34 +524,47 @@ void MainWindow::startAutosave()
         connect(m_autosave, &Autosave::saveFailed, this,
                 [this](const QString &message) { statusBar()->showMessage(message, 10000); });
     }
-    m_autosave->start();
+    return m_autosave;
+}
+
+void MainWindow::startAutosave()
+{
+    autosave()->start();
 }
 
 void MainWindow::offerRecovery()
 {
-    Autosave probe;
-    QString error;
-    const auto session = probe.recoverable(&error);
-    if (!session) {
-        if (!error.isEmpty())
+    // Each autosave no running window owns, newest first; the one restored becomes this
+    // window's autosave (kept on disk until the next autosave replaces it), the declined ones
+    // are removed, and those after a restored one wait for the next window.
+    for (const QString &path : autosave()->orphans()) {
+        QString error;
+        const auto session = SessionFile::load(path, &error);
+        if (!session) {
             statusBar()->showMessage(tr("An autosave was found but not usable: %1").arg(error),
                                      10000);
+            continue;
+        }
+        const auto answer = QMessageBox::question(
+            this, tr("Restore session"),
+            tr("GaitLab did not exit cleanly. Restore the autosaved session "
+               "(%1, Δφ %2, iteration %3)?")
+                .arg(QString::fromLatin1(methodName(session->method)).toUpper())
+                .arg(session->dphi, 0, 'f', 4)
+                .arg(session->state ? session->state->iteration : 0),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer != QMessageBox::Yes) {
+            Autosave::discard(path);
+            continue;
+        }
+        QString problem;
+        if (!applySession(*session, &problem)) {
+            showProblem(tr("The autosave was not restored: %1").arg(problem));
+            continue;
+        }
+        m_autosave->adopt(path);
         return;
     }
-    const auto answer = QMessageBox::question(
-        this, tr("Restore session"),
-        tr("GaitLab did not exit cleanly last time. Restore the autosaved session "
-           "(%1, Δφ %2, iteration %3)?")
-            .arg(QString::fromLatin1(methodName(session->method)).toUpper())
-            .arg(session->dphi, 0, 'f', 4)
-            .arg(session->state ? session->state->iteration : 0),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes) {
-        QString problem;
-        if (!applySession(*session, &problem))
-            showProblem(tr("The autosave was not restored: %1").arg(problem));
-    }
-    probe.discardRecovery();
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -62,6 +62,8 @@ public:
     // Autosave every minute into the application data folder; offer a crash's leftovers.
     void startAutosave();
     void offerRecovery();
+    // This window's autosave, made on first use.
+    Autosave *autosave();
 
 protected:
     void closeEvent(QCloseEvent *event) override;

@@ -1,9 +1,12 @@
 #include "sessionfile.h"
 
+#include "atomicfile.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <QFile>
 #include <QFileInfo>
@@ -12,7 +15,6 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <QLocale>
-#include <QSaveFile>
 #include <QStringList>
 
 using gaitlab::LearnerState;
@@ -393,6 +395,56 @@ QString describeParseError(const QByteArray &data, const QJsonParseError &error)
         .arg(column);
 }
 
+// QJsonDocument keeps the last of two equal keys silently; a file that says "dt" twice is
+// ambiguous and refused. data is valid JSON (already parsed). Returns the first key given
+// twice in one object, with the path of that object, or an empty string.
+QString findDuplicateKey(const QByteArray &data)
+{
+    struct Level
+    {
+        bool object;
+        QString path;
+        QStringList keys;
+    };
+    std::vector<Level> levels;
+    QString lastKey;
+    for (qsizetype i = 0; i < data.size(); ++i) {
+        const char c = data.at(i);
+        if (c == '{' || c == '[') {
+            const QString path = levels.empty() ? QString()
+                                 : levels.back().object
+                                     ? (levels.back().path.isEmpty()
+                                            ? lastKey
+                                            : levels.back().path + QLatin1Char('.') + lastKey)
+                                     : levels.back().path;
+            levels.push_back({c == '{', path, {}});
+        } else if (c == '}' || c == ']') {
+            if (!levels.empty())
+                levels.pop_back();
+        } else if (c == '"') {
+            qsizetype end = i + 1;
+            while (end < data.size() && data.at(end) != '"')
+                end += data.at(end) == '\\' ? 2 : 1;
+            const QByteArray raw = data.mid(i, end - i + 1);
+            i = end;
+            qsizetype next = end + 1;
+            while (next < data.size() && QChar::isSpace(uchar(data.at(next))))
+                ++next;
+            if (levels.empty() || !levels.back().object || next >= data.size() ||
+                data.at(next) != ':')
+                continue; // a string value, not a key
+            // Decoded, so that "\u0064t" and "dt" are the same key.
+            const QString key = QJsonDocument::fromJson('[' + raw + ']').array().at(0).toString();
+            if (levels.back().keys.contains(key))
+                return levels.back().path.isEmpty() ? key
+                                                    : levels.back().path + QLatin1Char('.') + key;
+            levels.back().keys << key;
+            lastKey = key;
+        }
+    }
+    return QString();
+}
+
 void setError(QString *error, const QString &message)
 {
     if (error)
@@ -435,6 +487,10 @@ std::optional<Session> SessionFile::fromJson(const QByteArray &data, QString *er
     const QJsonDocument document = QJsonDocument::fromJson(data, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
         setError(error, describeParseError(data, parseError));
+        return std::nullopt;
+    }
+    if (const QString key = findDuplicateKey(data); !key.isEmpty()) {
+        setError(error, QStringLiteral("\"%1\" is given more than once").arg(key));
         return std::nullopt;
     }
     if (!document.isObject()) {
@@ -518,30 +574,7 @@ bool SessionFile::save(const QString &path, const Session &session, QString *err
         setError(error, QStringLiteral("%1 was not saved: %2").arg(path, why));
         return false;
     }
-    // QSaveFile would rename its temporary file over a device such as /dev/full, replacing it.
-    const QFileInfo info(path);
-    if (info.exists() && !info.isFile()) {
-        setError(error, QStringLiteral("%1 was not saved: it is not a regular file").arg(path));
-        return false;
-    }
-    // Unbuffered: Qt 6.4 reports a commit as successful after a buffered flush that failed
-    // (a full disk); an unbuffered write shows the short count.
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-        setError(error, QStringLiteral("cannot write %1: %2").arg(path, file.errorString()));
-        return false;
-    }
-    if (file.write(json) != json.size() || !file.flush()) {
-        const QString reason = file.errorString();
-        file.cancelWriting();
-        setError(error, QStringLiteral("cannot write %1: %2").arg(path, reason));
-        return false;
-    }
-    if (!file.commit()) {
-        setError(error, QStringLiteral("cannot write %1: %2").arg(path, file.errorString()));
-        return false;
-    }
-    return true;
+    return AtomicFile::save(path, json, error);
 }
 
 std::optional<Session> SessionFile::load(const QString &path, QString *error)

@@ -165,6 +165,8 @@ void Simulation::setRunning(bool running)
 
 void Simulation::setSpeed(double factor)
 {
+    if (std::isnan(factor))
+        return; // clamp() would keep a NaN, and a NaN speed never runs a step
     factor = std::clamp(factor, kMinSpeed, kMaxSpeed);
     if (factor == m_speed)
         return;

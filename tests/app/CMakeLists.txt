@@ -10,3 +10,13 @@ set_tests_properties(cli_contract PROPERTIES LABELS cli)
 add_test(NAME cli_walk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_walk.sh $<TARGET_FILE:gaitlab-cli>)
 set_tests_properties(cli_walk PROPERTIES LABELS cli)
+
+add_test(NAME cli_hardening
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening.sh $<TARGET_FILE:gaitlab-cli>)
+set_tests_properties(cli_hardening PROPERTIES LABELS cli)
+
+if(GAITLAB_BUILD_GUI)
+    add_test(NAME gui_commandline
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_commandline.sh $<TARGET_FILE:gaitlab>)
+    set_tests_properties(gui_commandline PROPERTIES LABELS widgets TIMEOUT 120)
+endif()

@@ -28,7 +28,16 @@ bool acceptable(const CliArguments &a)
            a.seedFrom <= a.seedTo && a.iterations >= 0 && a.iterations <= 10'000'000'000LL &&
            a.every >= 1 && a.cpgs >= 1 && a.cpgs <= 1'000'000 && a.threads >= 1 &&
            a.threads <= 256 && std::isfinite(a.seconds) && a.seconds >= 0.0 && a.seconds <= 1e6 &&
-           (a.stepLength == 0.0 || (a.stepLength >= 0.005 && a.stepLength <= 0.1));
+           (a.stepLength == 0.0 || (a.stepLength >= 0.005 && a.stepLength <= 0.1)) &&
+           a.checkEvery >= 1 &&
+           // Issue 10: no accepted bench or sweep asks for more than the work limit.
+           (a.command != QStringLiteral("bench") ||
+            static_cast<double>(a.cpgs) * static_cast<double>(a.iterations) <=
+                static_cast<double>(kMaxCliWork)) &&
+           (!sweep || static_cast<double>(a.seedTo - a.seedFrom + 1) *
+                              std::floor((a.dphiTo - a.dphiFrom) / a.dphiStep + 1.0 + 1e-9) *
+                              static_cast<double>(a.iterations) <=
+                          static_cast<double>(kMaxCliWork));
 }
 
 } // namespace

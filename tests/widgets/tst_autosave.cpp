@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,6 +57,8 @@ private slots:
     void corruptAutosaveIsReportedNotLoaded();
     void failedSaveIsReportedAndKeepsThePreviousAutosave();
     void noSourceWritesNothing();
+    void twoWindowsKeepTheirOwnAutosaves();
+    void adoptedRecoveryStaysUntilReplaced();
 };
 
 void TestAutosave::defaults()
@@ -235,6 +238,86 @@ void TestAutosave::noSourceWritesNothing()
     autosave.saveNow();
     QCOMPARE(failed.count(), 0);
     QVERIFY(!QFile::exists(autosave.filePath()));
+}
+
+// Issue 10: two windows never share an autosave, quitting one leaves the other's, and a
+// running window's autosave is never offered as an orphan.
+void TestAutosave::twoWindowsKeepTheirOwnAutosaves()
+{
+    QTemporaryDir dir;
+    const Session first = sessionWithState(11, 100);
+    const Session second = sessionWithState(12, 200);
+    auto a = std::make_unique<Autosave>();
+    Autosave b;
+    a->setDirectory(dir.path());
+    b.setDirectory(dir.path());
+    a->setSource([&first] { return first; });
+    b.setSource([&second] { return second; });
+    a->saveNow();
+    b.saveNow();
+    QVERIFY(a->filePath() != b.filePath());
+    a->markCleanExit();
+    QVERIFY(!QFile::exists(a->filePath()));
+    QVERIFY(QFile::exists(b.filePath()));
+    Autosave next;
+    next.setDirectory(dir.path());
+    QVERIFY(next.orphans().isEmpty()); // b is running
+    QVERIFY(!next.recoverable());
+    // b's process dies without a clean exit (its lock goes with it): now b's file is one.
+    const QString bPath = b.filePath();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        Autosave crashing;
+        crashing.setDirectory(dir.path());
+        crashing.setSource([&second] { return second; });
+        crashing.saveNow();
+        std::signal(SIGABRT, SIG_DFL);
+        std::abort();
+    }
+    int status = 0;
+    QCOMPARE(waitpid(pid, &status, 0), pid);
+    const QStringList orphans = next.orphans();
+    QCOMPARE(orphans.size(), 1);
+    QVERIFY(orphans.first() != bPath);
+    QString error;
+    const auto recovered = SessionFile::load(orphans.first(), &error);
+    QVERIFY2(recovered, qPrintable(error));
+    expectSame(*recovered, second);
+}
+
+// Issue 10: the recovered session stays on disk, as the recovering window's own autosave,
+// until that window's next autosave replaces it; a crash in between loses nothing.
+void TestAutosave::adoptedRecoveryStaysUntilReplaced()
+{
+    QTemporaryDir dir;
+    const Session session = sessionWithState(13, 700);
+    {
+        Autosave crashed;
+        crashed.setDirectory(dir.path());
+        crashed.setSource([&session] { return session; });
+        crashed.saveNow();
+    } // destroyed without a clean exit: what a crash leaves
+    QString orphan;
+    {
+        Autosave recovering;
+        recovering.setDirectory(dir.path());
+        const QStringList orphans = recovering.orphans();
+        QCOMPARE(orphans.size(), 1);
+        orphan = orphans.first();
+        QVERIFY(recovering.adopt(orphan));
+        QVERIFY(!QFile::exists(orphan));
+        QVERIFY(QFile::exists(recovering.filePath()));
+        // Adopted means owned: no other window is offered it.
+        Autosave other;
+        other.setDirectory(dir.path());
+        QVERIFY(other.orphans().isEmpty());
+    } // the recovering window crashes before its first autosave
+    Autosave after;
+    after.setDirectory(dir.path());
+    QString error;
+    const auto again = after.recoverable(&error);
+    QVERIFY2(again, qPrintable(error));
+    expectSame(*again, session);
 }
 
 QTEST_GUILESS_MAIN(TestAutosave)

@@ -1,16 +1,20 @@
 #include <cmath>
 
+#include <sys/stat.h>
+
 #include <QDir>
 #include <QFile>
 #include <QImageReader>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "limitcycleview.h"
 #include "mainwindow.h"
 #include "messagebanner.h"
 #include "parameterpanel.h"
@@ -62,6 +66,9 @@ private slots:
     void presetsLoad();
     void divergencePausesWithABanner();
     void exportsTracesAndTheWindow();
+    void exportNeverReplacesADevice();
+    void storedSettingsAreValidated_data();
+    void storedSettingsAreValidated();
 
 private:
     QTemporaryDir m_dir;
@@ -271,6 +278,68 @@ void TestMainWindow::exportsTracesAndTheWindow()
     QImageReader reader(png);
     QCOMPARE(reader.format(), QByteArray("png"));
     QCOMPARE(reader.size(), window.size());
+}
+
+// Issue 10: the trace export goes through the one save path, which refuses a FIFO rather
+// than renaming a regular file over it.
+void TestMainWindow::exportNeverReplacesADevice()
+{
+    MainWindow window;
+    window.simulation()->step(10);
+    const QString fifo = m_dir.filePath(QStringLiteral("fifo"));
+    QCOMPARE(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QString error;
+    QVERIFY(!window.exportTraces(fifo, &error));
+    QCOMPARE(error, fifo + QStringLiteral(" is not a regular file"));
+    struct stat info;
+    QCOMPARE(stat(QFile::encodeName(fifo).constData(), &info), 0);
+    QVERIFY(S_ISFIFO(info.st_mode));
+}
+
+void TestMainWindow::storedSettingsAreValidated_data()
+{
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QVariant>("stored");
+    QTest::newRow("speed nan") << QStringLiteral("run/speed") << QVariant(QStringLiteral("nan"));
+    QTest::newRow("speed text") << QStringLiteral("run/speed") << QVariant(QStringLiteral("abc"));
+    QTest::newRow("speed huge") << QStringLiteral("run/speed") << QVariant(1e300);
+    QTest::newRow("dphi text") << QStringLiteral("learner/dphi") << QVariant(QStringLiteral("abc"));
+    QTest::newRow("dphi nan") << QStringLiteral("learner/dphi") << QVariant(QStringLiteral("nan"));
+    QTest::newRow("dt text") << QStringLiteral("learner/settings/dt")
+                             << QVariant(QStringLiteral("abc"));
+    QTest::newRow("dt nan") << QStringLiteral("learner/settings/dt")
+                            << QVariant(QStringLiteral("nan"));
+    QTest::newRow("mu huge") << QStringLiteral("learner/settings/mu") << QVariant(1e9);
+    QTest::newRow("seed text") << QStringLiteral("learner/seed") << QVariant(QStringLiteral("x7"));
+    QTest::newRow("projection") << QStringLiteral("view/projection")
+                                << QVariant(QStringLiteral("abc"));
+}
+
+// Issue 10: a stored value that does not read back or is out of range gives the default;
+// before, speed=nan froze the run and speed=abc became 0.1x.
+void TestMainWindow::storedSettingsAreValidated()
+{
+    QFETCH(QString, key);
+    QFETCH(QVariant, stored);
+    QCoreApplication::setOrganizationName(QStringLiteral("GaitLabTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+    {
+        QSettings settings;
+        settings.clear();
+        settings.setValue(key, stored);
+    }
+    MainWindow window;
+    const Settings defaults;
+    const Session before = window.currentSession();
+    window.restorePersistentState();
+    Simulation *sim = window.simulation();
+    QCOMPARE(sim->speed(), 1.0);
+    QCOMPARE(sim->dphi(), before.dphi);
+    QCOMPARE(sim->seed(), before.seed);
+    QCOMPARE(sim->settings().dt, defaults.dt);
+    QCOMPARE(sim->settings().mu, defaults.mu);
+    QCOMPARE(int(window.limitCycleView()->projection()), 0);
+    QSettings().clear();
 }
 
 QTEST_MAIN(TestMainWindow)

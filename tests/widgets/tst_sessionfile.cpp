@@ -454,6 +454,16 @@ void TestSessionFile::refusesBadInput_data()
     QTest::newRow("huge: settings.dt")
         << edited(R"("dt": [^,]*)", R"("dt": 1.7976931348623157e308)")
         << R"(settings.dt = 1.7976931348623157e\+308 is outside the allowed range \[0.0001, 0.5\])";
+    // Issue 10: QJsonDocument would keep the last of two equal keys silently.
+    QTest::newRow("duplicate: top-level key")
+        << edited(R"("seed": "7")", R"("seed": "7", "seed": "8")")
+        << R"(^"seed" is given more than once$)";
+    QTest::newRow("duplicate: settings key")
+        << edited(R"("dt": [^,]*)", R"("dt": 0.01, "dt": 0.02)")
+        << R"(^"settings.dt" is given more than once$)";
+    QTest::newRow("duplicate: escaped key")
+        << edited(R"("seed": "7")", R"("seed": "7", "\u0073eed": "8")")
+        << R"(^"seed" is given more than once$)";
     QTest::newRow("huge: seed number")
         << edited(R"("seed": "7")", R"("seed": 1e30)") << R"(seed = 1e\+30 is not a whole number)";
     QTest::newRow("huge: seed string")
