@@ -130,15 +130,17 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
         learner.step(std::min<std::int64_t>(10000, args.iterations - learner.iteration()));
         progress.update(learner.iteration());
     }
-    for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
+    std::int64_t walked = 0;
+    for (; walked < total && !learner.divergence(); ++walked) {
         if (!walk.step(learner))
             break;
-        if (i % 1024 == 0)
-            progress.update(args.iterations + i);
+        if (walked % 1024 == 0)
+            progress.update(args.iterations + walked);
         if (trace.enabled() && walk.world().iteration() % args.every == 0 &&
             !trace.write(traceRow(walk.world())))
             break; // commit() reports why
     }
+    progress.update(args.iterations + walked);
     if (!trace.commit(err))
         return CliCannotWrite;
     out << QJsonDocument(walkReport(args, learner, walk)).toJson(QJsonDocument::Indented);

@@ -30,6 +30,19 @@ grep -q "^error: cannot write $work/trace.csv: File too large$" "$work/err" ||
 [ ! -s "$work/out" ] || fail "full disk: JSON printed for a failed run"
 [ "$(find "$work" -name 'trace.csv?*' | wc -l)" -eq 0 ] || fail "full disk: temporary file left"
 
+# ... and with no room at all, the reason is still the system's, not "Unknown error".
+# (stderr through a pipe: a file would be under the same limit)
+(
+    trap '' XFSZ
+    ulimit -f 0
+    exec "$cli" learn --iterations 100 --trace "$work/trace.csv" 2>&1 >/dev/null
+) | cat >"$work/err"
+rc=${PIPESTATUS[0]}
+[ $rc -eq 2 ] || fail "no room: exit $rc (want 2)"
+grep -q "^error: cannot write $work/trace.csv: File too large$" "$work/err" ||
+    fail "no room message: $(cat "$work/err")"
+[ "$(cat "$work/trace.csv")" = old ] || fail "no room: the old trace was not kept"
+
 # 3. stdout that cannot be written is an error too.
 "$cli" learn --iterations 100 >/dev/full 2>"$work/err"
 rc=$?
@@ -55,5 +68,14 @@ rc=$?
 [ $rc -eq 3 ] || fail "diverged bench: exit $rc (want 3)"
 grep -q '"instances": 4' "$work/out" || fail "diverged bench JSON: $(cat "$work/out")"
 grep -q '^error: 4 of 4 instances diverged' "$work/err" || fail "bench: $(cat "$work/err")"
+
+# 6. Long runs say how far they are: walk (learning, then walking) prints progress.
+"$cli" walk --iterations 1000000 --seconds 1 >"$work/out" 2>"$work/err"
+[ $? -eq 0 ] || fail "walk of 1e6 iterations: $(cat "$work/err")"
+grep -q '^progress: 100%' "$work/err" || fail "walk shows no progress: $(cat "$work/err")"
+# ... and absurd work is refused up front, naming the estimate.
+expect_refused sweep --dphi 0.1:3.1:0.0003 --seeds 0:99999 --iterations 10000000000
+grep -q 'instance-iterations is more than the limit of 1e+11' "$work/err" ||
+    fail "work limit message: $(cat "$work/err")"
 
 finish "gaitlab-cli hardening"
