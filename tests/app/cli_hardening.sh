@@ -53,12 +53,12 @@ grep -q '^error: cannot write to standard output: No space left on device$' "$wo
 [ $? -eq 2 ] || fail "sweep >/dev/full does not exit 2"
 
 # 2. Every lane diverges: the sweep still ends and writes diverged rows.
-timeout 60 "$cli" sweep --method snm --set dt=0.5 --dphi 1:1:1 --seeds 1:1 --iterations 1 \
+timeout 30 "$cli" sweep --method snm --set dt=0.5 --dphi 1:1:1 --seeds 1:1 --iterations 1 \
     >"$work/out" 2>"$work/err"
 rc=$?
 [ $rc -eq 0 ] || fail "all-diverged sweep: exit $rc (124 = it never ended)"
 grep -q '^1,1,0,0,.*,1$' "$work/out" || fail "all-diverged sweep row: $(cat "$work/out")"
-timeout 60 "$cli" sweep --method plm --set dt=0.5 --dphi 1:2:0.5 --seeds 1:20 --iterations 3000 \
+timeout 30 "$cli" sweep --method plm --set dt=0.5 --dphi 1:2:0.5 --seeds 1:20 --iterations 3000 \
     >"$work/out" 2>"$work/err"
 [ $? -eq 0 ] || fail "all-diverged sweep of 3 x 20 did not end"
 [ "$(grep -c ',1$' "$work/out")" -eq 60 ] || fail "all-diverged sweep: not 60 diverged rows"

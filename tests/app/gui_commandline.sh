@@ -7,6 +7,11 @@ set -u
 mkdir -m 700 "$work/runtime"
 export QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" \
     XDG_RUNTIME_DIR="$work/runtime"
+# An accepted command line opens the window and waits: bounded, so that a regression fails
+# instead of hanging.
+printf '#!/bin/sh\nexec timeout 30 "%s" "$@"\n' "$cli" >"$work/gaitlab"
+chmod +x "$work/gaitlab"
+cli=$work/gaitlab
 
 expect_refused --no-such-option
 expect_refused --seed 1 --seed 2

@@ -2,10 +2,12 @@
 
 #include <sys/stat.h>
 
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QImageReader>
 #include <QLineSeries>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -13,7 +15,10 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
+#include "autosave.h"
+#include "learner.h"
 #include "limitcycleview.h"
 #include "mainwindow.h"
 #include "messagebanner.h"
@@ -69,6 +74,7 @@ private slots:
     void exportNeverReplacesADevice();
     void storedSettingsAreValidated_data();
     void storedSettingsAreValidated();
+    void recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn();
 
 private:
     QTemporaryDir m_dir;
@@ -340,6 +346,52 @@ void TestMainWindow::storedSettingsAreValidated()
     QCOMPARE(sim->settings().mu, defaults.mu);
     QCOMPARE(int(window.limitCycleView()->projection()), 0);
     QSettings().clear();
+}
+
+// Issue 10: the restored autosave stays on disk as the window's own (a crash right after
+// recovery loses nothing), and a second window that quits leaves the first one's autosave.
+void TestMainWindow::recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("GaitLabTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow_recovery"));
+    QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+    Session crashed;
+    crashed.seed = 77;
+    crashed.dphi = kPi / 3.0;
+    Learner learner(crashed.method, crashed.settings, crashed.dphi, crashed.seed);
+    learner.step(300);
+    crashed.state = learner.state();
+    {
+        Autosave before;
+        before.setSource([&crashed] { return crashed; });
+        before.saveNow();
+    } // gone without a clean exit: an orphan
+    MainWindow window;
+    QTimer answer;
+    connect(&answer, &QTimer::timeout, &answer, [] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+            box->button(QMessageBox::Yes)->click();
+    });
+    answer.start(10);
+    window.offerRecovery();
+    answer.stop();
+    QCOMPARE(window.simulation()->seed(), std::uint64_t(77));
+    QCOMPARE(window.simulation()->iteration(), std::int64_t(300));
+    const QString own = window.autosave()->filePath();
+    QVERIFY(QFile::exists(own));
+    Autosave probe;
+    QVERIFY(probe.orphans().isEmpty());
+    {
+        MainWindow second;
+        second.startAutosave();
+        second.autosave()->saveNow();
+        QVERIFY(second.autosave()->filePath() != own);
+        QVERIFY(second.close());
+    }
+    QVERIFY(QFile::exists(own));
+    QVERIFY(window.close());
+    QVERIFY(!QFile::exists(own));
+    QVERIFY(probe.orphans().isEmpty());
 }
 
 QTEST_MAIN(TestMainWindow)
