@@ -86,15 +86,6 @@ bool AtomicFile::commit()
     return true;
 }
 
-void AtomicFile::cancel()
-{
-    m_pending.clear();
-    if (m_file.isOpen())
-        m_file.cancelWriting();
-    if (m_file.isOpen())
-        m_file.commit(); // after cancelWriting() this removes the temporary file
-}
-
 bool AtomicFile::save(const QString &path, const QByteArray &data, QString *error)
 {
     AtomicFile file(path);

@@ -20,10 +20,8 @@ public:
     // Collected and written in large pieces; false from the first failure on.
     bool write(const QByteArray &data);
     // Writes what is left and renames the file into place; false leaves the old file intact.
+    // Without a commit the temporary file goes with this object.
     bool commit();
-    // Removes the temporary file; the old file stays.
-    void cancel();
-
     // "PATH is not a regular file" or "cannot write PATH: <the system's reason>".
     QString errorString() const { return m_error; }
     bool failed() const { return !m_error.isEmpty(); }

@@ -75,6 +75,7 @@ private slots:
     void storedSettingsAreValidated_data();
     void storedSettingsAreValidated();
     void recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn();
+    void extremeSessionCanBeSavedAfterRunning();
 
 private:
     QTemporaryDir m_dir;
@@ -392,6 +393,24 @@ void TestMainWindow::recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn()
     QVERIFY(window.close());
     QVERIFY(!QFile::exists(own));
     QVERIFY(probe.orphans().isEmpty());
+}
+
+// Issue 10: a session with an extreme but finite state used to run into phiHat = NaN, after
+// which it could not be saved again.
+void TestMainWindow::extremeSessionCanBeSavedAfterRunning()
+{
+    MainWindow window;
+    Session session = window.currentSession();
+    window.simulation()->step(100);
+    session.state = window.simulation()->state();
+    session.state->p = -1e308;
+    session.state->a = 1e300;
+    QString error;
+    QVERIFY2(window.applySession(session, &error), qPrintable(error));
+    window.simulation()->step(1000);
+    const QString path = m_dir.filePath(QStringLiteral("extreme.gaitlab"));
+    QVERIFY2(window.saveSession(path, &error), qPrintable(error));
+    QVERIFY2(SessionFile::load(path, &error), qPrintable(error));
 }
 
 QTEST_MAIN(TestMainWindow)
