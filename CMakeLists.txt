@@ -33,6 +33,7 @@ qt_standard_project_setup()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(widgets/fileio) # Qt Core only: the CLI links it without the GUI
 if(GAITLAB_BUILD_GUI)
     add_subdirectory(widgets)
 endif()

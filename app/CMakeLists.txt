@@ -10,11 +10,12 @@ target_compile_definitions(gaitlab_cliparse PRIVATE GAITLAB_VERSION="${PROJECT_V
 qt_add_executable(gaitlab-cli
     clicommands.cpp clicommands.h
     climain.cpp
+    cliprogress.cpp cliprogress.h
     clisweep.cpp
     csvtrace.cpp csvtrace.h
     cliwalk.cpp
 )
-target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core Qt6::Core)
+target_link_libraries(gaitlab-cli PRIVATE gaitlab_cliparse gaitlab_core gaitlab_fileio Qt6::Core)
 set_target_properties(gaitlab-cli PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
 install(TARGETS gaitlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -5,9 +5,11 @@
 #include <QJsonObject>
 
 #include <chrono>
+#include <limits>
 #include <numeric>
 
 #include "batchrunner.h"
+#include "cliprogress.h"
 #include "csvtrace.h"
 #include "learner.h"
 #include "statecsv.h"
@@ -16,29 +18,6 @@ using namespace gaitlab;
 
 namespace {
 
-// Progress on stderr in tenths, only for runs long enough to need it.
-class Progress
-{
-public:
-    Progress(QTextStream &err, std::int64_t total) : m_err(err), m_total(total) {}
-    void update(std::int64_t done)
-    {
-        if (m_total < 1'000'000)
-            return;
-        const std::int64_t tenth = done * 10 / m_total;
-        if (tenth > m_lastTenth) {
-            m_lastTenth = tenth;
-            m_err << "progress: " << tenth * 10 << "% (" << done << "/" << m_total << ")\n";
-            m_err.flush();
-        }
-    }
-
-private:
-    QTextStream &m_err;
-    std::int64_t m_total;
-    std::int64_t m_lastTenth = 0;
-};
-
 QJsonObject learnReport(const CliArguments &args, const Learner &learner,
                         const FailureState &failure)
 {
@@ -46,7 +25,7 @@ QJsonObject learnReport(const CliArguments &args, const Learner &learner,
     const LearnerState &state = learner.state();
     QJsonObject report{{"method", methodName(args.method)},
                        {"dphi", args.dphi},
-                       {"seed", static_cast<qint64>(args.seed)},
+                       {"seed", seedJson(args.seed)},
                        {"iterations", static_cast<qint64>(learner.iteration())},
                        {"period", gait.period},
                        {"gait_error", gait.gaitError},
@@ -137,6 +116,13 @@ void addBodyJson(QJsonObject &report, const CliArguments &args, const Learner &l
     }
 }
 
+QJsonValue seedJson(std::uint64_t seed)
+{
+    if (seed <= static_cast<std::uint64_t>(std::numeric_limits<qint64>::max()))
+        return static_cast<qint64>(seed);
+    return QString::number(seed);
+}
+
 QJsonObject divergenceJson(const Divergence &divergence)
 {
     return QJsonObject{{"quantity", QString::fromStdString(divergence.quantity)},
@@ -152,7 +138,7 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     if (!trace.open(QString::fromStdString(stateCsvHeader(args.legs.count())), err))
         return CliBadArguments;
     trace.write(QString::fromStdString(stateCsvRow(learner.state())));
-    Progress progress(err, args.iterations);
+    CliProgress progress(err, args.iterations);
     const std::int64_t chunk = args.tracePath.isEmpty() ? 10000 : args.every;
     std::int64_t traced = 0;
     while (learner.iteration() < args.iterations && !learner.divergence()) {
@@ -163,12 +149,13 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
         if (trace.enabled() && learner.iteration() != traced &&
             (learner.iteration() % args.every == 0 || last)) {
             traced = learner.iteration();
-            trace.write(QString::fromStdString(stateCsvRow(learner.state())));
+            if (!trace.write(QString::fromStdString(stateCsvRow(learner.state()))))
+                break; // commit() reports why
         }
         progress.update(learner.iteration());
     }
     if (!trace.commit(err))
-        return CliInternalError;
+        return CliCannotWrite;
     // Legs that fail at the very end (or at 0 with no iterations) still fail.
     stepWithFailure(learner, robot, args, learner.iteration(), failure, err);
     out << QJsonDocument(learnReport(args, learner, failure)).toJson(QJsonDocument::Indented);
@@ -181,7 +168,7 @@ int runLearn(const CliArguments &args, QTextStream &out, QTextStream &err)
     return CliOk;
 }
 
-int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
+int runBench(const CliArguments &args, QTextStream &out, QTextStream &err)
 {
     std::vector<std::uint64_t> seeds(static_cast<std::size_t>(args.cpgs));
     std::iota(seeds.begin(), seeds.end(), args.seed);
@@ -198,6 +185,26 @@ int runBench(const CliArguments &args, QTextStream &out, QTextStream &)
                              {"leg_count", args.legs.count()},
                              {"iterations", static_cast<qint64>(args.iterations)},
                              {"threads", runner.threads()}};
+    // A bench whose instances diverged timed something else than learning: say so (SPEC §11).
+    std::int64_t diverged = 0;
+    std::optional<Divergence> first;
+    for (std::size_t i = 0; i < runner.size(); ++i)
+        if (const auto &divergence = runner.divergence(i)) {
+            ++diverged;
+            if (!first)
+                first = *divergence;
+        }
+    if (first) {
+        QJsonObject withDivergence = report;
+        QJsonObject divergence = divergenceJson(*first);
+        divergence["instances"] = static_cast<qint64>(diverged);
+        withDivergence["diverged"] = divergence;
+        out << QJsonDocument(withDivergence).toJson(QJsonDocument::Indented);
+        err << "error: " << diverged << " of " << args.cpgs << " instances diverged ("
+            << QString::fromStdString(first->quantity) << " became non-finite at iteration "
+            << first->iteration << "; try a smaller dt)\n";
+        return CliDiverged;
+    }
     out << QJsonDocument(report).toJson(QJsonDocument::Indented);
     return CliOk;
 }

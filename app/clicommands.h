@@ -19,11 +19,15 @@ enum CliExit
     CliOk = 0,
     CliInternalError = 1,
     CliBadArguments = 2,
+    CliCannotWrite = 2, // a trace or stdout could not be written: nothing usable was produced
     CliDiverged = 3
 };
 
 // {quantity, iteration}: how every command reports a diverged run (SPEC §11).
 QJsonObject divergenceJson(const gaitlab::Divergence &divergence);
+// A seed exactly: a JSON integer up to 2^63 - 1, above that its decimal string (as in a
+// session file), since JSON readers turn larger integers into doubles or refuse them.
+QJsonValue seedJson(std::uint64_t seed);
 
 // The leg failure of --fail-leg/--fail-at as learn and walk meet it: steps the learner up to
 // `until` iterations, failing the legs (and adapting the gait, and the robot's feet) when the

@@ -4,9 +4,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 
 #include "clicommands.h"
+#include "cliprogress.h"
 #include "csvtrace.h"
 #include "hexapodwalk.h"
 #include "learner.h"
@@ -62,7 +64,7 @@ QJsonObject walkReport(const CliArguments &args, const Learner &learner, const H
     }
     QJsonObject report{{"method", methodName(args.method)},
                        {"dphi", args.dphi},
-                       {"seed", static_cast<qint64>(args.seed)},
+                       {"seed", seedJson(args.seed)},
                        {"iterations", static_cast<qint64>(args.iterations)},
                        {"gait", args.idealPhases ? "ideal" : "learned"},
                        {"period", learner.learnedPeriod()},
@@ -124,15 +126,24 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
     FailureState failure;
     // Legs that fail while learning are lifted from the start of the walk, the feet already
     // where the adaptation put them.
-    stepWithFailure(learner, config, args, args.iterations, failure, err);
+    const auto total = static_cast<std::int64_t>(walkIterations);
+    // Learning and walking both count: a long walk (--seconds 1e6) says how far it is.
+    CliProgress progress(err, args.iterations + total);
+    while (learner.iteration() < args.iterations && !learner.divergence()) {
+        const std::int64_t until =
+            learner.iteration() +
+            std::min<std::int64_t>(10000, args.iterations - learner.iteration());
+        stepWithFailure(learner, config, args, until, failure, err);
+        progress.update(learner.iteration());
+    }
     HexapodWalk walk(config, args.idealPhases);
     CsvTrace trace(args.tracePath);
     if (!trace.open(traceHeader(walk.world().legCount()), err))
         return CliBadArguments;
     trace.write(traceRow(walk.world()));
 
-    const auto total = static_cast<std::int64_t>(walkIterations);
-    for (std::int64_t i = 0; i < total && !learner.divergence(); ++i) {
+    std::int64_t walked = 0;
+    for (; walked < total && !learner.divergence(); ++walked) {
         // A leg that fails during the walk lifts at once; its neighbours move over on their
         // next swing.
         if (!failure.applied && args.failedLegs.any() && learner.iteration() >= args.failAt) {
@@ -146,11 +157,15 @@ int runWalk(const CliArguments &args, QTextStream &out, QTextStream &err)
         }
         if (!walk.step(learner))
             break;
-        if (trace.enabled() && walk.world().iteration() % args.every == 0)
-            trace.write(traceRow(walk.world()));
+        if (walked % 1024 == 0)
+            progress.update(args.iterations + walked);
+        if (trace.enabled() && walk.world().iteration() % args.every == 0 &&
+            !trace.write(traceRow(walk.world())))
+            break; // commit() reports why
     }
+    progress.update(args.iterations + walked);
     if (!trace.commit(err))
-        return CliInternalError;
+        return CliCannotWrite;
     out << QJsonDocument(walkReport(args, learner, walk, failure)).toJson(QJsonDocument::Indented);
     if (const auto &divergence = learner.divergence()) {
         err << "error: " << QString::fromStdString(divergence->quantity)

@@ -177,15 +177,25 @@ std::vector<SweepRow> GaitSweep::run(const Progress &progress, const std::atomic
         const bool failing = m_spec.failed.any();
         if (failing && m_spec.failAt <= 0)
             batch->setFailedLegs(m_spec.failed);
-        while (batch->iteration() < m_spec.iterations) {
-            std::int64_t chunk =
-                std::min(m_spec.checkEvery, m_spec.iterations - batch->iteration());
-            if (failing && batch->iteration() < m_spec.failAt)
-                chunk = std::min(chunk, m_spec.failAt - batch->iteration());
+        // Counted here, not by the batch clock: that stops once every lane has diverged.
+        std::int64_t ran = 0;
+        while (ran < m_spec.iterations) {
+            std::int64_t chunk = std::min(m_spec.checkEvery, m_spec.iterations - ran);
+            if (failing && ran < m_spec.failAt)
+                chunk = std::min(chunk, m_spec.failAt - ran);
             else if (failing && batch->failedLegs().none())
                 batch->setFailedLegs(m_spec.failed);
             batch->run(chunk);
+            ran += chunk;
             measureLanes();
+            bool allDiverged = true;
+            for (std::size_t lane = 0; lane < unit.count && allDiverged; ++lane)
+                allDiverged = batch->divergence(lane).has_value();
+            if (allDiverged) {
+                // Nothing moves any more: the rows are final and the rest of the work is done.
+                chunk += m_spec.iterations - ran;
+                ran = m_spec.iterations;
+            }
             const std::int64_t work = chunk * static_cast<std::int64_t>(unit.count);
             const std::int64_t now = done.fetch_add(work) + work;
             if (progress)

@@ -16,3 +16,13 @@ add_executable(test_clihelp test_clihelp.cpp)
 target_link_libraries(test_clihelp PRIVATE gaitlab_cliparse GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_clihelp PRIVATE GAITLAB_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(test_clihelp DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+add_test(NAME cli_hardening
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening.sh $<TARGET_FILE:gaitlab-cli>)
+set_tests_properties(cli_hardening PROPERTIES LABELS cli)
+
+if(GAITLAB_BUILD_GUI)
+    add_test(NAME gui_commandline
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_commandline.sh $<TARGET_FILE:gaitlab>)
+    set_tests_properties(gui_commandline PROPERTIES LABELS widgets TIMEOUT 120)
+endif()

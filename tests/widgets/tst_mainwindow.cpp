@@ -1,18 +1,27 @@
 #include <cmath>
 
+#include <sys/stat.h>
+
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QIcon>
 #include <QImage>
 #include <QImageReader>
 #include <QLineSeries>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
+#include "autosave.h"
+#include "learner.h"
+#include "limitcycleview.h"
 #include "mainwindow.h"
 #include "messagebanner.h"
 #include "parameterpanel.h"
@@ -65,6 +74,11 @@ private slots:
     void divergencePausesWithABanner();
     void exportsTracesAndTheWindow();
     void usesTheApplicationIcon();
+    void exportNeverReplacesADevice();
+    void storedSettingsAreValidated_data();
+    void storedSettingsAreValidated();
+    void recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn();
+    void extremeSessionCanBeSavedAfterRunning();
 
 private:
     QTemporaryDir m_dir;
@@ -290,6 +304,132 @@ void TestMainWindow::usesTheApplicationIcon()
         QCOMPARE(image.size(), QSize(size, size));
         QVERIFY(image.pixelColor(size / 2, size / 2).alpha() > 0); // the icon, not a blank
     }
+}
+
+// Issue 10: the trace export goes through the one save path, which refuses a FIFO rather
+// than renaming a regular file over it.
+void TestMainWindow::exportNeverReplacesADevice()
+{
+    MainWindow window;
+    window.simulation()->step(10);
+    const QString fifo = m_dir.filePath(QStringLiteral("fifo"));
+    QCOMPARE(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QString error;
+    QVERIFY(!window.exportTraces(fifo, &error));
+    QCOMPARE(error, fifo + QStringLiteral(" is not a regular file"));
+    struct stat info;
+    QCOMPARE(stat(QFile::encodeName(fifo).constData(), &info), 0);
+    QVERIFY(S_ISFIFO(info.st_mode));
+}
+
+void TestMainWindow::storedSettingsAreValidated_data()
+{
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QVariant>("stored");
+    QTest::newRow("speed nan") << QStringLiteral("run/speed") << QVariant(QStringLiteral("nan"));
+    QTest::newRow("speed text") << QStringLiteral("run/speed") << QVariant(QStringLiteral("abc"));
+    QTest::newRow("speed huge") << QStringLiteral("run/speed") << QVariant(1e300);
+    QTest::newRow("dphi text") << QStringLiteral("learner/dphi") << QVariant(QStringLiteral("abc"));
+    QTest::newRow("dphi nan") << QStringLiteral("learner/dphi") << QVariant(QStringLiteral("nan"));
+    QTest::newRow("dt text") << QStringLiteral("learner/settings/dt")
+                             << QVariant(QStringLiteral("abc"));
+    QTest::newRow("dt nan") << QStringLiteral("learner/settings/dt")
+                            << QVariant(QStringLiteral("nan"));
+    QTest::newRow("mu huge") << QStringLiteral("learner/settings/mu") << QVariant(1e9);
+    QTest::newRow("seed text") << QStringLiteral("learner/seed") << QVariant(QStringLiteral("x7"));
+    QTest::newRow("projection") << QStringLiteral("view/projection")
+                                << QVariant(QStringLiteral("abc"));
+}
+
+// Issue 10: a stored value that does not read back or is out of range gives the default;
+// before, speed=nan froze the run and speed=abc became 0.1x.
+void TestMainWindow::storedSettingsAreValidated()
+{
+    QFETCH(QString, key);
+    QFETCH(QVariant, stored);
+    QCoreApplication::setOrganizationName(QStringLiteral("GaitLabTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+    {
+        QSettings settings;
+        settings.clear();
+        settings.setValue(key, stored);
+    }
+    MainWindow window;
+    const Settings defaults;
+    const Session before = window.currentSession();
+    window.restorePersistentState();
+    Simulation *sim = window.simulation();
+    QCOMPARE(sim->speed(), 1.0);
+    QCOMPARE(sim->dphi(), before.dphi);
+    QCOMPARE(sim->seed(), before.seed);
+    QCOMPARE(sim->settings().dt, defaults.dt);
+    QCOMPARE(sim->settings().mu, defaults.mu);
+    QCOMPARE(int(window.limitCycleView()->projection()), 0);
+    QSettings().clear();
+}
+
+// Issue 10: the restored autosave stays on disk as the window's own (a crash right after
+// recovery loses nothing), and a second window that quits leaves the first one's autosave.
+void TestMainWindow::recoveryAdoptsTheOrphanAndWindowsKeepTheirOwn()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("GaitLabTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow_recovery"));
+    QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+    Session crashed;
+    crashed.seed = 77;
+    crashed.dphi = kPi / 3.0;
+    Learner learner(crashed.method, crashed.settings, crashed.dphi, crashed.seed);
+    learner.step(300);
+    crashed.state = learner.state();
+    {
+        Autosave before;
+        before.setSource([&crashed] { return crashed; });
+        before.saveNow();
+    } // gone without a clean exit: an orphan
+    MainWindow window;
+    QTimer answer;
+    connect(&answer, &QTimer::timeout, &answer, [] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+            box->button(QMessageBox::Yes)->click();
+    });
+    answer.start(10);
+    window.offerRecovery();
+    answer.stop();
+    QCOMPARE(window.simulation()->seed(), std::uint64_t(77));
+    QCOMPARE(window.simulation()->iteration(), std::int64_t(300));
+    const QString own = window.autosave()->filePath();
+    QVERIFY(QFile::exists(own));
+    Autosave probe;
+    QVERIFY(probe.orphans().isEmpty());
+    {
+        MainWindow second;
+        second.startAutosave();
+        second.autosave()->saveNow();
+        QVERIFY(second.autosave()->filePath() != own);
+        QVERIFY(second.close());
+    }
+    QVERIFY(QFile::exists(own));
+    QVERIFY(window.close());
+    QVERIFY(!QFile::exists(own));
+    QVERIFY(probe.orphans().isEmpty());
+}
+
+// Issue 10: a session with an extreme but finite state used to run into phiHat = NaN, after
+// which it could not be saved again.
+void TestMainWindow::extremeSessionCanBeSavedAfterRunning()
+{
+    MainWindow window;
+    Session session = window.currentSession();
+    window.simulation()->step(100);
+    session.state = window.simulation()->state();
+    session.state->p = -1e308;
+    session.state->a = 1e300;
+    QString error;
+    QVERIFY2(window.applySession(session, &error), qPrintable(error));
+    window.simulation()->step(1000);
+    const QString path = m_dir.filePath(QStringLiteral("extreme.gaitlab"));
+    QVERIFY2(window.saveSession(path, &error), qPrintable(error));
+    QVERIFY2(SessionFile::load(path, &error), qPrintable(error));
 }
 
 QTEST_MAIN(TestMainWindow)
