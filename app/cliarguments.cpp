@@ -454,8 +454,12 @@ CliParseResult parseCliArguments(const QStringList &arguments)
             return fail(refusal);
     }
     if (args.command == "sweep") {
-        const auto values = static_cast<std::int64_t>(
-            std::floor((args.dphiTo - args.dphiFrom) / args.dphiStep + 1e-9) + 1.0);
+        const auto count = [](double from, double to, double step) {
+            return static_cast<std::int64_t>(std::floor((to - from) / step + 1e-9) + 1.0);
+        };
+        // Both angles are at most 10000 values each, so the gait count cannot overflow.
+        const std::int64_t values = count(args.dphiFrom, args.dphiTo, args.dphiStep) *
+                                    count(args.thetaFrom, args.thetaTo, args.thetaStep);
         const auto seedCount = static_cast<std::int64_t>(args.seedTo - args.seedFrom + 1);
         if (const QString refusal = checkWork("sweep", values * seedCount, args.iterations);
             !refusal.isEmpty())

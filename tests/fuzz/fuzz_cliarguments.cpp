@@ -36,8 +36,17 @@ bool acceptable(const CliArguments &a)
                 static_cast<double>(kMaxCliWork)) &&
            (!sweep || static_cast<double>(a.seedTo - a.seedFrom + 1) *
                               std::floor((a.dphiTo - a.dphiFrom) / a.dphiStep + 1.0 + 1e-9) *
+                              std::floor((a.thetaTo - a.thetaFrom) / a.thetaStep + 1.0 + 1e-9) *
                               static_cast<double>(a.iterations) <=
-                          static_cast<double>(kMaxCliWork));
+                          static_cast<double>(kMaxCliWork)) &&
+           // SPEC §12: a body of 4, 6 or 8 legs, theta in [0, 2pi), failed legs of the body
+           // with at least one left.
+           gaitlab::LegLayout::validLegCount(a.legs.count()) &&
+           (sweep || !gaitlab::validateTheta(a.theta)) &&
+           (!sweep || (!gaitlab::validateTheta(a.thetaFrom) && !gaitlab::validateTheta(a.thetaTo) &&
+                       a.thetaStep > 0.0)) &&
+           (a.failedLegs & ~a.legs.all()).none() &&
+           (a.failedLegs.none() || a.failedLegs != a.legs.all()) && a.failAt >= 0;
 }
 
 } // namespace
