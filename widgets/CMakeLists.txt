@@ -4,6 +4,7 @@ add_library(gaitlab_widgets STATIC
     chartstyle.h
     decimatedhistory.h
     gaitdiagram.cpp gaitdiagram.h
+    gaitplanepicker.cpp gaitplanepicker.h
     hexapodview.cpp hexapodview.h
     legpalette.h
     limitcycleview.cpp limitcycleview.h

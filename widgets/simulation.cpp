@@ -63,6 +63,13 @@ Simulation::~Simulation() = default;
 
 QString Simulation::setDphi(double dphi)
 {
+    if (const auto error = validateDphi(dphi))
+        return QString::fromStdString(*error);
+    m_requestedGait.dphi = dphi;
+    if (m_learner->failedLegs().any() && m_adapt) {
+        emit dphiChanged(dphi); // kept for when the legs are back; the adapted gait runs
+        return {};
+    }
     if (const auto error = m_learner->setDphi(dphi))
         return QString::fromStdString(*error);
     m_gaitIteration = -1;
@@ -92,8 +99,10 @@ void Simulation::setMethod(Method method)
 {
     if (method == m_learner->method())
         return;
-    m_learner = std::make_unique<Learner>(method, m_learner->settings(), m_learner->dphi(),
-                                          m_learner->seed());
+    const LegMask failed = m_learner->failedLegs();
+    m_learner = std::make_unique<Learner>(method, m_learner->settings(), m_learner->legs(),
+                                          m_learner->gait(), m_learner->seed());
+    m_learner->setFailedLegs(failed);
     stateReplaced();
     emit methodChanged(method);
     emit configurationChanged();
@@ -106,13 +115,27 @@ QString Simulation::configure(Method method, double dphi, std::uint64_t seed,
         return QString::fromStdString(*error);
     if (const auto error = validateDphi(dphi))
         return QString::fromStdString(*error);
-    auto learner = std::make_unique<Learner>(method, settings, dphi, seed);
+    // Sessions of format version 1 are the thesis's hexapod at theta = pi.
+    const LegLayout body = state ? LegLayout::symmetric(state->legCount / 2) : legs();
+    if (state && !LegLayout::validLegCount(state->legCount))
+        return QStringLiteral("the state has %1 legs; a body has 4, 6 or 8").arg(state->legCount);
+    auto learner = std::make_unique<Learner>(method, settings, body,
+                                             GaitSpec{dphi, m_requestedGait.theta}, seed);
     if (state) {
         if (const auto error = learner->restore(*state))
             return QString::fromStdString(*error);
     }
     const bool methodChange = method != m_learner->method();
+    const bool bodyChange = learner->legs() != legs();
     m_learner = std::move(learner);
+    m_requestedGait = m_learner->gait();
+    m_legLoss.reset();
+    if (bodyChange || m_learner->failedLegs().any()) {
+        HexapodConfig robot = HexapodConfig::forLegs(m_learner->legs());
+        for (int leg = 0; leg < robot.legs.count(); ++leg)
+            robot.disabled[leg] = m_learner->failedLegs()[leg];
+        m_walk.reset(robot);
+    }
     stateReplaced();
     if (methodChange)
         emit methodChanged(method);
@@ -260,6 +283,11 @@ void Simulation::setWalking(bool walking)
 void Simulation::resetWalk()
 {
     m_walk.reset();
+    if (m_legLoss) { // the robot's totals start again, and so does "since the loss"
+        m_legLoss->timeAtLoss = 0.0;
+        m_legLoss->unstableTimeAtLoss = 0.0;
+        m_legLoss->headingAtLoss = 0.0;
+    }
     for (auto &swings : m_swings)
         swings.clear();
     m_wasStance.fill(true);
@@ -344,4 +372,103 @@ const GaitMeasurement &Simulation::gait() const
         m_gaitIteration = m_learner->iteration();
     }
     return m_gait;
+}
+
+QString Simulation::setBody(const LegLayout &legs)
+{
+    if (legs == this->legs())
+        return {};
+    auto learner = std::make_unique<Learner>(m_learner->method(), m_learner->settings(), legs,
+                                             m_requestedGait, m_learner->seed());
+    m_learner = std::move(learner);
+    m_legLoss.reset();
+    m_walk.reset(HexapodConfig::forLegs(legs));
+    stateReplaced();
+    emit bodyChanged();
+    emit configurationChanged();
+    return {};
+}
+
+QString Simulation::setGait(const GaitSpec &gait)
+{
+    if (const auto error = validateDphi(gait.dphi))
+        return QString::fromStdString(*error);
+    if (const auto error = validateTheta(gait.theta))
+        return QString::fromStdString(*error);
+    m_requestedGait = gait;
+    if (!(m_learner->failedLegs().any() && m_adapt))
+        m_learner->setGait(gait);
+    m_gaitIteration = -1;
+    emit dphiChanged(gait.dphi);
+    emit bodyChanged();
+    emit configurationChanged();
+    return {};
+}
+
+QString Simulation::setLegFailed(int leg, bool failed)
+{
+    if (leg < 0 || leg >= legs().count())
+        return QStringLiteral("leg %1 is not a leg of the %2")
+            .arg(leg + 1)
+            .arg(QString::fromStdString(legs().bodyName()));
+    LegMask mask = m_learner->failedLegs();
+    if (mask[leg] == failed)
+        return {};
+    mask[leg] = failed;
+    if (mask == legs().all())
+        return QStringLiteral("at least one leg must keep working");
+    LegLoss loss;
+    const HexapodReport &report = m_walk.report();
+    loss.unstableBefore = report.unstableFraction;
+    loss.headingAtLoss = m_walk.world().trunkHeading();
+    loss.timeAtLoss = report.time;
+    loss.unstableTimeAtLoss = report.unstableTime;
+    if (const auto error = m_learner->setFailedLegs(mask))
+        return QString::fromStdString(*error);
+    m_walk.world().setLegEnabled(leg, !failed);
+    m_legLoss = loss;
+    applyLegs();
+    return {};
+}
+
+void Simulation::setAdapting(bool adapt)
+{
+    if (adapt == m_adapt)
+        return;
+    m_adapt = adapt;
+    applyLegs();
+}
+
+void Simulation::applyLegs()
+{
+    const LegMask failed = m_learner->failedLegs();
+    HexapodConfig robot = m_walk.world().config();
+    std::optional<GaitChoice> choice;
+    if (failed.any() && m_adapt) {
+        choice = chooseStableGait(robot, failed, m_requestedGait);
+        m_learner->setGait(choice->gait);
+    } else {
+        m_learner->setGait(m_requestedGait);
+    }
+    for (int leg = 0; leg < legs().count(); ++leg)
+        m_walk.world().setFootShift(leg, choice ? choice->footShift[leg] : 0.0);
+    if (m_legLoss)
+        m_legLoss->choice = choice;
+    m_gaitIteration = -1;
+    emit bodyChanged();
+    emit configurationChanged();
+}
+
+double Simulation::unstableSinceLoss() const
+{
+    if (!m_legLoss)
+        return m_walk.report().unstableFraction;
+    const HexapodReport &report = m_walk.report();
+    const double span = report.time - m_legLoss->timeAtLoss;
+    return span > 0.0 ? (report.unstableTime - m_legLoss->unstableTimeAtLoss) / span : 0.0;
+}
+
+double Simulation::headingChangeSinceLoss() const
+{
+    return m_legLoss ? m_walk.world().trunkHeading() - m_legLoss->headingAtLoss : 0.0;
 }

@@ -13,6 +13,7 @@
 #include <QWidget>
 
 #include "decimatedhistory.h"
+#include "gaitadaptation.h"
 #include "gaitreadout.h"
 #include "hexapodwalk.h"
 #include "learner.h"
@@ -97,6 +98,35 @@ public:
     QString setParameter(const gaitlab::ParameterInfo &info, double value);
     // A new method means a new learner: starts over from the seed.
     void setMethod(gaitlab::Method method);
+    // The body and the gait (SPEC §12). A new body means a new learner and a new robot: it
+    // starts over from the seed with no failed legs. A new gait re-targets the running learner;
+    // with failed legs and adaptation on it is the gait asked for once the legs are back.
+    QString setBody(const gaitlab::LegLayout &legs);
+    QString setGait(const gaitlab::GaitSpec &gait);
+    // The gait asked for; gaitSpec() is the one the learner follows (the adapted one while
+    // legs are lost and adaptation is on).
+    const gaitlab::GaitSpec &requestedGait() const { return m_requestedGait; }
+    // Fails or restores a leg while everything runs: the learner drops it without a reset,
+    // the robot lifts it, and with adaptation the gait generator re-targets the fastest
+    // statically stable gait for the legs that are left (gaitadaptation.h).
+    QString setLegFailed(int leg, bool failed);
+    const gaitlab::LegMask &failedLegs() const { return m_learner->failedLegs(); }
+    bool adapts() const { return m_adapt; }
+    void setAdapting(bool adapt);
+    // The last adaptation, with the robot's stability and heading when the legs changed.
+    struct LegLoss
+    {
+        std::optional<gaitlab::GaitChoice> choice;
+        double unstableBefore = 0.0; // share of robot time unstable up to the change
+        double headingAtLoss = 0.0;  // trunk heading then, radians
+        double timeAtLoss = 0.0;     // robot time then, seconds
+        double unstableTimeAtLoss = 0.0;
+    };
+    const std::optional<LegLoss> &legLoss() const { return m_legLoss; }
+    // Share of robot time unstable since the legs last changed, and the heading change.
+    double unstableSinceLoss() const;
+    double headingChangeSinceLoss() const;
+
     // Replaces everything at once (a session); refused input keeps the current state.
     QString configure(gaitlab::Method method, double dphi, std::uint64_t seed,
                       const gaitlab::Settings &settings,
@@ -156,6 +186,8 @@ signals:
     void wasReset();
     void walkingChanged(bool walking);
     void diverged(const QString &message);
+    // The body, the gait or the failed legs changed.
+    void bodyChanged();
 
 private:
     void frame();
@@ -165,6 +197,9 @@ private:
     void stateReplaced();
     bool advanceOne();
     void recordWalk();
+    // Re-targets the learner and the robot's feet for the failed legs (or back to the
+    // requested gait when none is failed).
+    void applyLegs();
 
     std::unique_ptr<gaitlab::Learner> m_learner;
     RingBuffer<gaitlab::LearnerState> m_trace{kTraceCapacity};
@@ -177,7 +212,11 @@ private:
     std::array<RingBuffer<SwingInterval>, gaitlab::kMaxLegs> m_swings{
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
+        RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity)};
+    gaitlab::GaitSpec m_requestedGait;
+    bool m_adapt = true;
+    std::optional<LegLoss> m_legLoss;
     std::array<bool, gaitlab::kMaxLegs> m_wasStance{};
     RingBuffer<gaitlab::Point2> m_centreTrail{kCentreTrailCapacity};
     bool m_walking = true;

@@ -18,6 +18,7 @@ gaitlab_widget_test(tst_hexapodview tst_hexapodview.cpp)
 gaitlab_widget_test(tst_gaitdiagram tst_gaitdiagram.cpp)
 gaitlab_widget_test(tst_parameterpanel tst_parameterpanel.cpp)
 gaitlab_widget_test(tst_viewexporter tst_viewexporter.cpp)
+gaitlab_widget_test(tst_bodies tst_bodies.cpp)
 
 # The main window: sessions, the timer path, divergence.
 gaitlab_widget_test(tst_mainwindow tst_mainwindow.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)

@@ -1,0 +1,209 @@
+// The window's model and the gait plane for any body (SPEC §12): a body other than six legs,
+// a gait of the plane, a leg that fails while the robot walks.
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include "gaitplanepicker.h"
+#include "simulation.h"
+#include "widgettesting.h"
+
+using namespace gaitlab;
+
+class TestBodies : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void bodyChangeStartsAFreshLearnerAndRobot_data();
+    void bodyChangeStartsAFreshLearnerAndRobot();
+    void aBrokenLegLiftsAndTheGaitAdapts();
+    void withoutAdaptationTheGaitStays();
+    void restoringTheLegRestoresTheGait();
+    void refusesLosingEveryLeg();
+    void methodChangeKeepsTheBody();
+    void pickerEmitsTheNamedGaitUnderTheClick();
+    void pickerDrawsTheCurrentGaitWhereItIs();
+    void pickerDragGivesTheGaitUnderTheRelease();
+    void pickerPaintsTheSweepBehind();
+};
+
+void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
+{
+    QTest::addColumn<int>("pairs");
+    QTest::newRow("quadruped") << 2;
+    QTest::newRow("hexapod") << 3;
+    QTest::newRow("octopod") << 4;
+}
+
+void TestBodies::bodyChangeStartsAFreshLearnerAndRobot()
+{
+    QFETCH(int, pairs);
+    Simulation sim;
+    sim.step(500);
+    QSignalSpy body(&sim, &Simulation::bodyChanged);
+    QVERIFY(sim.setBody(LegLayout::symmetric(pairs)).isEmpty());
+    QCOMPARE(body.count(), pairs == 3 ? 0 : 1); // the hexapod is already the body
+    QCOMPARE(sim.legs().count(), 2 * pairs);
+    QCOMPARE(sim.world().legCount(), 2 * pairs);
+    if (pairs != 3)
+        QCOMPARE(sim.iteration(), std::int64_t(0));
+    sim.step(300);
+    QCOMPARE(sim.state().legCount, 2 * pairs);
+    // Every leg of the body has a pulse, none past it.
+    for (int leg = 2 * pairs; leg < kMaxLegs; ++leg)
+        QCOMPARE(sim.state().pulses[leg], 0.0);
+}
+
+void TestBodies::aBrokenLegLiftsAndTheGaitAdapts()
+{
+    Simulation sim;
+    QVERIFY(sim.setGait({kPi, kPi}).isEmpty()); // the tripod
+    sim.step(3000);
+    QSignalSpy body(&sim, &Simulation::bodyChanged);
+    QVERIFY(sim.setLegFailed(4, true).isEmpty()); // middle left
+    QCOMPARE(body.count(), 1);
+    QVERIFY(sim.failedLegs()[4]);
+    QVERIFY(!sim.world().legEnabled(4));
+    QVERIFY(!sim.world().inStance(4));
+    QVERIFY(sim.legLoss().has_value());
+    QVERIFY(sim.legLoss()->choice.has_value());
+    QVERIFY(sim.legLoss()->choice->stable);
+    QVERIFY(sim.gaitSpec().dphi < kPi);               // re-targeted, slower
+    QCOMPARE(sim.requestedGait().dphi, kPi);          // what was asked is kept
+    QCOMPARE(sim.iteration(), std::int64_t(3000));    // no reset
+    QVERIFY(sim.world().config().footShift[0] < 0.0); // the front foot moves into the gap
+    QVERIFY(sim.world().config().footShift[2] > 0.0); // and so does the hind one
+    sim.step(12000);
+    QCOMPARE(sim.state().pulses[4], 0.0); // a silent neuron
+    QVERIFY2(sim.unstableSinceLoss() < 0.05, qPrintable(QString::number(sim.unstableSinceLoss())));
+}
+
+void TestBodies::withoutAdaptationTheGaitStays()
+{
+    Simulation sim;
+    QVERIFY(sim.setGait({kPi, kPi}).isEmpty());
+    sim.setAdapting(false);
+    sim.step(3000);
+    QVERIFY(sim.setLegFailed(4, true).isEmpty());
+    QCOMPARE(sim.gaitSpec().dphi, kPi);
+    QVERIFY(!sim.legLoss()->choice);
+    sim.step(12000);
+    QVERIFY2(sim.unstableSinceLoss() > 0.3, qPrintable(QString::number(sim.unstableSinceLoss())));
+}
+
+void TestBodies::restoringTheLegRestoresTheGait()
+{
+    Simulation sim;
+    QVERIFY(sim.setGait({kPi, kPi}).isEmpty());
+    QVERIFY(sim.setLegFailed(1, true).isEmpty());
+    QVERIFY(sim.gaitSpec().dphi < kPi);
+    QVERIFY(sim.setLegFailed(1, false).isEmpty());
+    QCOMPARE(sim.gaitSpec().dphi, kPi);
+    QVERIFY(sim.world().legEnabled(1));
+    for (int leg = 0; leg < sim.legs().count(); ++leg)
+        QCOMPARE(sim.world().config().footShift[leg], 0.0);
+}
+
+void TestBodies::refusesLosingEveryLeg()
+{
+    Simulation sim;
+    QVERIFY(sim.setBody(LegLayout::symmetric(2)).isEmpty());
+    for (int leg = 0; leg < 3; ++leg)
+        QVERIFY(sim.setLegFailed(leg, true).isEmpty());
+    const QString refusal = sim.setLegFailed(3, true);
+    QVERIFY(refusal.contains(QStringLiteral("at least one leg")));
+    QVERIFY(!sim.failedLegs()[3]);
+    QVERIFY(!sim.setLegFailed(7, true).isEmpty()); // not a leg of a quadruped
+    // A quadruped on three legs has no statically stable gait: said, and the best is kept.
+    QVERIFY(sim.legLoss()->choice.has_value());
+    QVERIFY(!sim.legLoss()->choice->stable);
+}
+
+void TestBodies::methodChangeKeepsTheBody()
+{
+    Simulation sim;
+    QVERIFY(sim.setBody(LegLayout::symmetric(4)).isEmpty());
+    QVERIFY(sim.setGait({kPi / 4.0, kPi}).isEmpty());
+    QVERIFY(sim.setLegFailed(6, true).isEmpty());
+    sim.setMethod(Method::Snm);
+    QCOMPARE(sim.legs().count(), 8);
+    QVERIFY(sim.failedLegs()[6]);
+    sim.step(100);
+    QCOMPARE(sim.state().legCount, 8);
+}
+
+void TestBodies::pickerEmitsTheNamedGaitUnderTheClick()
+{
+    Simulation sim;
+    GaitPlanePicker picker;
+    picker.resize(320, 280);
+    picker.setSimulation(&sim);
+    QSignalSpy picked(&picker, &GaitPlanePicker::gaitPicked);
+    const GaitSpec ripple = *findGait(sim.legs(), "ripple");
+    QTest::mouseClick(&picker, Qt::LeftButton, {}, picker.pointFor(ripple).toPoint());
+    QCOMPARE(picked.count(), 1);
+    const auto gait = picked.first().first().value<GaitSpec>();
+    QCOMPARE(gait.dphi, ripple.dphi);
+    QCOMPARE(gait.theta, ripple.theta);
+}
+
+void TestBodies::pickerDrawsTheCurrentGaitWhereItIs()
+{
+    Simulation sim;
+    QVERIFY(sim.setGait({2.5, 2.0}).isEmpty());
+    GaitPlanePicker picker;
+    picker.resize(320, 280);
+    picker.setSimulation(&sim);
+    const QImage image = picker.grab().toImage();
+    const QColor seen = widgettesting::pixel(image, picker.pointFor({2.5, 2.0}));
+    QVERIFY2(widgettesting::near(seen, QColor(0xd6, 0x27, 0x28)), qPrintable(seen.name()));
+    // Not everywhere: a point far from it is the background.
+    const QColor elsewhere = widgettesting::pixel(image, picker.pointFor({0.5, 5.5}));
+    QVERIFY(!widgettesting::near(elsewhere, QColor(0xd6, 0x27, 0x28)));
+}
+
+void TestBodies::pickerDragGivesTheGaitUnderTheRelease()
+{
+    Simulation sim;
+    GaitPlanePicker picker;
+    picker.resize(320, 280);
+    picker.setSimulation(&sim);
+    QSignalSpy picked(&picker, &GaitPlanePicker::gaitPicked);
+    const QPoint from = picker.pointFor({1.0, 1.0}).toPoint();
+    const QPoint to = picker.pointFor({2.0, 4.5}).toPoint();
+    QTest::mousePress(&picker, Qt::LeftButton, {}, from);
+    QTest::mouseMove(&picker, to);
+    QTest::mouseRelease(&picker, Qt::LeftButton, {}, to);
+    QCOMPARE(picked.count(), 1);
+    const auto gait = picked.first().first().value<GaitSpec>();
+    QVERIFY(std::abs(gait.dphi - 2.0) < 0.03);
+    QVERIFY(std::abs(gait.theta - 4.5) < 0.06);
+    QVERIFY(!validateTheta(gait.theta) && !validateDphi(gait.dphi));
+}
+
+void TestBodies::pickerPaintsTheSweepBehind()
+{
+    GaitPlanePicker picker;
+    picker.resize(320, 280);
+    std::vector<SweepSummary> sweep;
+    for (double dphi : {1.0, 2.0})
+        for (double theta : {1.0, 5.0}) {
+            SweepSummary s;
+            s.dphi = dphi;
+            s.theta = theta;
+            s.seeds = 4;
+            s.correct = dphi > 1.5 ? 4 : 0;
+            s.successRate = s.correct / 4.0;
+            sweep.push_back(s);
+        }
+    picker.setSweep(sweep);
+    const QImage image = picker.grab().toImage();
+    const QColor good = widgettesting::pixel(image, picker.pointFor({2.0, 5.0}) + QPointF(8, 8));
+    const QColor bad = widgettesting::pixel(image, picker.pointFor({1.0, 5.0}) + QPointF(8, 8));
+    QVERIFY2(good.green() > good.red() + 60, qPrintable(good.name())); // every seed: green
+    QVERIFY2(bad.lightness() > 240, qPrintable(bad.name()));           // none: white
+}
+
+QTEST_MAIN(TestBodies)
+#include "tst_bodies.moc"
