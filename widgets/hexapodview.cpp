@@ -1,5 +1,7 @@
 #include "hexapodview.h"
 
+#include <QMouseEvent>
+
 #include <algorithm>
 #include <cmath>
 
@@ -229,4 +231,33 @@ void HexapodView::paintEvent(QPaintEvent *)
                 ? tr("standing: walking is off above %1×").arg(Simulation::kMaxWalkingSpeed)
                 : tr("walking off"));
     }
+}
+
+int HexapodView::legAt(QPointF point) const
+{
+    if (!m_simulation)
+        return -1;
+    const HexapodWorld &world = m_simulation->world();
+    int nearest = -1;
+    double best = 2.0 * footRadius() + 6.0; // a generous target for a small foot
+    for (int leg = 0; leg < world.legCount(); ++leg) {
+        const QPointF at = toView(world.footPosition(leg));
+        const double distance = std::hypot(at.x() - point.x(), at.y() - point.y());
+        if (distance < best) {
+            best = distance;
+            nearest = leg;
+        }
+    }
+    return nearest;
+}
+
+void HexapodView::mousePressEvent(QMouseEvent *event)
+{
+    const int leg = event->button() == Qt::LeftButton ? legAt(event->position()) : -1;
+    if (leg < 0 || !m_simulation)
+        return QWidget::mousePressEvent(event);
+    const bool failed = !m_simulation->failedLegs()[leg];
+    const QString refusal = m_simulation->setLegFailed(leg, failed);
+    emit legToggled(leg, failed, refusal);
+    update();
 }

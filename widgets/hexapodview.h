@@ -11,7 +11,8 @@ class Simulation;
 // The Box2D hexapod seen from above, drawn with QPainter through the core's HexapodDraw
 // interface: trunk, legs, stance feet filled and swing feet hollow, the support polygon
 // (green when statically stable, red when not), the centre of mass and its trail. The camera
-// rides on the trunk: forwards is up and the ground grid turns when the robot does.
+// rides on the trunk: forwards is up and the ground grid turns when the robot does. A click
+// on a foot breaks that leg (it is lifted and drawn grey) or mends it.
 class HexapodView : public QWidget
 {
     Q_OBJECT
@@ -28,12 +29,19 @@ public:
     // Where a world point (metres) is drawn in this widget.
     QPointF toView(gaitlab::Point2 world) const;
     double footRadius() const; // pixels
+    // The leg whose foot is drawn within a few pixels of a point, or -1.
+    int legAt(QPointF point) const;
 
     QSize sizeHint() const override { return {360, 360}; }
     QSize minimumSizeHint() const override { return {200, 200}; }
 
+signals:
+    // A click on a foot failed or restored its leg (SPEC §12); refusal is empty when done.
+    void legToggled(int leg, bool failed, const QString &refusal);
+
 protected:
     void paintEvent(QPaintEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
 
 private:
     class Painter;

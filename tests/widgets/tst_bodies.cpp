@@ -5,6 +5,7 @@
 #include <QTest>
 
 #include "gaitplanepicker.h"
+#include "hexapodview.h"
 #include "simulation.h"
 #include "widgettesting.h"
 
@@ -26,6 +27,8 @@ private slots:
     void pickerDrawsTheCurrentGaitWhereItIs();
     void pickerDragGivesTheGaitUnderTheRelease();
     void pickerPaintsTheSweepBehind();
+    void clickingAFootBreaksAndMendsItsLeg_data();
+    void clickingAFootBreaksAndMendsItsLeg();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -203,6 +206,45 @@ void TestBodies::pickerPaintsTheSweepBehind()
     const QColor bad = widgettesting::pixel(image, picker.pointFor({1.0, 5.0}) + QPointF(8, 8));
     QVERIFY2(good.green() > good.red() + 60, qPrintable(good.name())); // every seed: green
     QVERIFY2(bad.lightness() > 240, qPrintable(bad.name()));           // none: white
+}
+
+void TestBodies::clickingAFootBreaksAndMendsItsLeg_data()
+{
+    QTest::addColumn<int>("pairs");
+    QTest::addColumn<int>("leg");
+    QTest::newRow("hexapod, middle left") << 3 << 4;
+    QTest::newRow("octopod, hind right") << 4 << 3;
+    QTest::newRow("quadruped, front right") << 2 << 1;
+}
+
+void TestBodies::clickingAFootBreaksAndMendsItsLeg()
+{
+    QFETCH(int, pairs);
+    QFETCH(int, leg);
+    Simulation sim;
+    QVERIFY(sim.setBody(LegLayout::symmetric(pairs)).isEmpty());
+    sim.step(200);
+    HexapodView view;
+    view.resize(420, 420);
+    view.setSimulation(&sim);
+    const QPointF foot = view.toView(sim.world().footPosition(leg));
+    QCOMPARE(view.legAt(foot), leg);
+    QSignalSpy toggled(&view, &HexapodView::legToggled);
+    QTest::mouseClick(&view, Qt::LeftButton, {}, foot.toPoint());
+    QCOMPARE(toggled.count(), 1);
+    QCOMPARE(toggled.first().at(0).toInt(), leg);
+    QVERIFY(toggled.first().at(1).toBool());
+    QVERIFY(toggled.first().at(2).toString().isEmpty());
+    QVERIFY(sim.failedLegs()[leg]);
+    QVERIFY(!sim.world().legEnabled(leg));
+    // Drawn grey now, not in the leg's colour.
+    const QImage image = view.grab().toImage();
+    QVERIFY(widgettesting::colourAround(image, view.toView(sim.world().footPosition(leg)),
+                                        QColor(0xb0, 0xb0, 0xb0), int(view.footRadius()) + 2));
+    QTest::mouseClick(&view, Qt::LeftButton, {},
+                      view.toView(sim.world().footPosition(leg)).toPoint());
+    QVERIFY(!sim.failedLegs()[leg]);
+    QVERIFY(sim.world().legEnabled(leg));
 }
 
 QTEST_MAIN(TestBodies)
