@@ -327,7 +327,12 @@ Session MainWindow::currentSession() const
 {
     Session session;
     session.method = m_simulation->method();
-    session.dphi = m_simulation->dphi();
+    // The gait asked for: while legs are lost the learner may follow an adapted one.
+    session.dphi = m_simulation->requestedGait().dphi;
+    session.theta = m_simulation->requestedGait().theta;
+    session.legs = m_simulation->legs();
+    session.failedLegs = m_simulation->failedLegs();
+    session.adapt = m_simulation->adapts();
     session.seed = m_simulation->seed();
     session.settings = m_simulation->settings();
     session.state = m_simulation->state();
@@ -337,8 +342,9 @@ Session MainWindow::currentSession() const
 
 bool MainWindow::applySession(const Session &session, QString *error)
 {
-    const QString problem = m_simulation->configure(session.method, session.dphi, session.seed,
-                                                    session.settings, session.state);
+    const QString problem = m_simulation->configure(
+        session.method, session.legs, {session.dphi, session.theta}, session.seed, session.settings,
+        session.state, session.failedLegs, session.adapt);
     if (!problem.isEmpty()) {
         if (error)
             *error = problem;

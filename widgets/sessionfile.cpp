@@ -23,7 +23,8 @@ using gaitlab::Vec4;
 namespace {
 
 const QString kFormat = QStringLiteral("gaitlab-session");
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
+constexpr int kFirstVersion = 1; // still read: the hexapod at theta = pi
 constexpr int kMaxNameLength = 200;
 // Integers beyond 2^53 are not exact once a JSON reader turns them into doubles.
 constexpr qint64 kMaxInteger = qint64(1) << 53;
@@ -331,8 +332,8 @@ QJsonObject stateToJson(const LearnerState &state)
 // Ranges are the learners' invariants (exp-based quantities in [0, 1], phases in [0, 2pi));
 // unbounded quantities (a vicinity radius can even turn negative under extreme settings) only
 // need to be finite, so every state a finite learner reaches can be saved and restored.
-bool stateFromJson(const QJsonObject &o, gaitlab::Method method, FieldReader &r,
-                   LearnerState *state)
+bool stateFromJson(const QJsonObject &o, gaitlab::Method method, const gaitlab::LegLayout &body,
+                   const gaitlab::LegMask &failed, FieldReader &r, LearnerState *state)
 {
     if (!r.checkKeys(o, QStringLiteral("state"), stateKeys(), stateKeys()))
         return false;
@@ -351,9 +352,9 @@ bool stateFromJson(const QJsonObject &o, gaitlab::Method method, FieldReader &r,
     r.readDouble(at("time"), QStringLiteral("state.time"), 0.0, kInf, false, &state->time);
     r.readDouble(at("eta"), QStringLiteral("state.eta"), 0.0, kInf, false, &state->eta);
     r.readArray(at("y"), QStringLiteral("state.y"), &state->y, -kInf, kInf, false);
-    // Format version 1 is the thesis's hexapod.
-    const int legs = gaitlab::LegLayout::hexapod().count();
+    const int legs = body.count();
     state->legCount = legs;
+    state->failed = failed;
     if (r.arrayOfSize(at("w"), QStringLiteral("state.w"), std::size_t(legs))) {
         const QJsonArray w = at("w").toArray();
         for (int leg = 0; leg < legs; ++leg)
@@ -489,6 +490,14 @@ QByteArray SessionFile::toJson(const Session &session)
     o[QStringLiteral("dphi")] = numberValue(session.dphi);
     o[QStringLiteral("seed")] = QString::number(qulonglong(session.seed));
     o[QStringLiteral("name")] = session.name;
+    o[QStringLiteral("legs")] = session.legs.count();
+    o[QStringLiteral("theta")] = numberValue(session.theta);
+    QJsonArray failed;
+    for (int leg = 0; leg < session.legs.count(); ++leg)
+        if (session.failedLegs[std::size_t(leg)])
+            failed.append(leg + 1);
+    o[QStringLiteral("failed_legs")] = failed;
+    o[QStringLiteral("adapt")] = session.adapt;
     o[QStringLiteral("settings")] = settings;
     if (session.state)
         o[QStringLiteral("state")] = stateToJson(*session.state);
@@ -530,18 +539,25 @@ std::optional<Session> SessionFile::fromJson(const QByteArray &data, QString *er
         return std::nullopt;
     }
     FieldReader r;
-    const QStringList allowed{QStringLiteral("format"),   QStringLiteral("version"),
-                              QStringLiteral("method"),   QStringLiteral("dphi"),
-                              QStringLiteral("seed"),     QStringLiteral("name"),
-                              QStringLiteral("settings"), QStringLiteral("state")};
+    // The body keys exist from version 2 on; the version is range-checked below.
+    const QJsonValue versionValue = o.value(QStringLiteral("version"));
+    QStringList allowed{QStringLiteral("format"),   QStringLiteral("version"),
+                        QStringLiteral("method"),   QStringLiteral("dphi"),
+                        QStringLiteral("seed"),     QStringLiteral("name"),
+                        QStringLiteral("settings"), QStringLiteral("state")};
+    if (!versionValue.isDouble() || versionValue.toDouble() >= 2)
+        allowed << QStringLiteral("legs") << QStringLiteral("theta")
+                << QStringLiteral("failed_legs") << QStringLiteral("adapt");
     const QStringList required{QStringLiteral("version"), QStringLiteral("method"),
                                QStringLiteral("dphi"), QStringLiteral("seed")};
     r.checkKeys(o, QString(), allowed, required);
     std::int64_t version = 0;
-    if (r.readInteger(o.value(QStringLiteral("version")), QStringLiteral("version"), &version) &&
-        version != kVersion)
-        r.fail(QStringLiteral("version = %1: this GaitLab reads session files of version %2 only")
+    if (r.readInteger(versionValue, QStringLiteral("version"), &version) &&
+        (version < kFirstVersion || version > kVersion))
+        r.fail(QStringLiteral("version = %1: this GaitLab reads session files of versions %2 to "
+                              "%3")
                    .arg(version)
+                   .arg(kFirstVersion)
                    .arg(kVersion));
 
     Session session;
@@ -571,6 +587,46 @@ std::optional<Session> SessionFile::fromJson(const QByteArray &data, QString *er
                        .arg(kMaxNameLength)
                        .arg(typeName(name)));
     }
+    if (!r.failed() && o.contains(QStringLiteral("legs"))) {
+        std::int64_t legs = 0;
+        if (r.readInteger(o.value(QStringLiteral("legs")), QStringLiteral("legs"), &legs)) {
+            if (legs >= 0 && legs <= gaitlab::kMaxLegs &&
+                gaitlab::LegLayout::validLegCount(int(legs)))
+                session.legs = gaitlab::LegLayout::symmetric(int(legs) / 2);
+            else
+                r.fail(QStringLiteral("legs = %1: a body has 4, 6 or 8 legs").arg(legs));
+        }
+    }
+    if (!r.failed() && o.contains(QStringLiteral("theta")) &&
+        r.readDouble(o.value(QStringLiteral("theta")), QStringLiteral("theta"), &session.theta))
+        if (const auto why = gaitlab::validateTheta(session.theta))
+            r.fail(QString::fromStdString(*why));
+    if (!r.failed() && o.contains(QStringLiteral("failed_legs"))) {
+        const QJsonValue value = o.value(QStringLiteral("failed_legs"));
+        if (!value.isArray())
+            r.fail(QStringLiteral("failed_legs must be an array of leg numbers, not %1")
+                       .arg(typeName(value)));
+        for (const QJsonValue &leg : value.toArray()) {
+            const double number = leg.toDouble(-1.0);
+            const int count = session.legs.count();
+            if (!leg.isDouble() || number != std::floor(number) || number < 1 || number > count) {
+                r.fail(QStringLiteral("failed_legs: %1 is not a leg number 1-%2 of the %3")
+                           .arg(leg.isDouble() ? QString::number(number) : typeName(leg))
+                           .arg(count)
+                           .arg(QString::fromStdString(session.legs.bodyName())));
+                break;
+            }
+            if (session.failedLegs[std::size_t(number - 1)]) {
+                r.fail(QStringLiteral("failed_legs: leg %1 is listed twice").arg(number));
+                break;
+            }
+            session.failedLegs.set(std::size_t(number - 1));
+        }
+        if (!r.failed() && session.failedLegs.any() && session.failedLegs == session.legs.all())
+            r.fail(QStringLiteral("failed_legs: at least one leg must keep working"));
+    }
+    if (!r.failed() && o.contains(QStringLiteral("adapt")))
+        r.readBool(o.value(QStringLiteral("adapt")), QStringLiteral("adapt"), &session.adapt);
     QJsonObject settings;
     if (o.contains(QStringLiteral("settings")) &&
         r.readObject(o.value(QStringLiteral("settings")), QStringLiteral("settings"), &settings))
@@ -579,7 +635,8 @@ std::optional<Session> SessionFile::fromJson(const QByteArray &data, QString *er
     if (o.contains(QStringLiteral("state")) &&
         r.readObject(o.value(QStringLiteral("state")), QStringLiteral("state"), &state)) {
         LearnerState learnerState;
-        if (stateFromJson(state, session.method, r, &learnerState))
+        if (stateFromJson(state, session.method, session.legs, session.failedLegs, r,
+                          &learnerState))
             session.state = learnerState;
     }
     if (r.failed()) {

@@ -6,6 +6,7 @@
 #include <QByteArray>
 #include <QString>
 
+#include "gaitspec.h"
 #include "learnerstate.h"
 #include "leglayout.h"
 #include "settings.h"
@@ -20,15 +21,24 @@ struct Session
     gaitlab::Settings settings;
     std::optional<gaitlab::LearnerState> state;
     QString name;
+    // Format version 2 (SPEC §12); a version-1 file is the hexapod at theta = pi, all legs.
+    gaitlab::LegLayout legs = gaitlab::LegLayout::hexapod();
+    double theta = gaitlab::kPi;
+    gaitlab::LegMask failedLegs;
+    bool adapt = true; // the gait generator re-targets the gait when legs fail
 };
 
 // The .gaitlab session/preset file (JSON). Reading validates everything and refuses anything
 // it does not fully understand, naming the field and its allowed range; writing is atomic.
 //
-// {"format": "gaitlab-session", "version": 1, "method": "plm"|"snm", "dphi": number,
+// {"format": "gaitlab-session", "version": 2, "method": "plm"|"snm", "dphi": number,
 //  "seed": "decimal string" (exact over the whole uint64 range), "name": string,
+//  "legs": 4|6|8, "theta": number, "failed_legs": [leg numbers], "adapt": bool,
 //  "settings": {every parameterTable() key: number}, "state": {every LearnerState field}}
-// Required: format, version, method, dphi, seed. "name" defaults to empty, "state" to none.
+// Required: format, version, method, dphi, seed. "name" defaults to empty, "state" to none,
+// legs to 6, theta to pi, failed_legs to none, adapt to true. Version 1 (written before
+// SPEC §12) has none of the body keys and reads as the thesis's hexapod; per-leg arrays of the
+// state hold one entry per leg of the body.
 // A settings key that is missing takes its default (files stay readable when a hyperparameter
 // is added); unknown keys anywhere are refused. A present "state" must be complete.
 class SessionFile

@@ -111,36 +111,56 @@ void Simulation::setMethod(Method method)
 QString Simulation::configure(Method method, double dphi, std::uint64_t seed,
                               const Settings &settings, const std::optional<LearnerState> &state)
 {
+    const LegMask failed = state ? state->failed : LegMask();
+    return configure(method, legs(), {dphi, m_requestedGait.theta}, seed, settings, state, failed,
+                     m_adapt);
+}
+
+QString Simulation::configure(Method method, const LegLayout &legs, const GaitSpec &gait,
+                              std::uint64_t seed, const Settings &settings,
+                              const std::optional<LearnerState> &state, const LegMask &failed,
+                              bool adapt)
+{
     if (const auto error = validate(settings))
         return QString::fromStdString(*error);
-    if (const auto error = validateDphi(dphi))
+    if (const auto error = validateDphi(gait.dphi))
         return QString::fromStdString(*error);
-    // Sessions of format version 1 are the thesis's hexapod at theta = pi.
-    const LegLayout body = state ? LegLayout::symmetric(state->legCount / 2) : legs();
+    if (const auto error = validateTheta(gait.theta))
+        return QString::fromStdString(*error);
     if (state && !LegLayout::validLegCount(state->legCount))
         return QStringLiteral("the state has %1 legs; a body has 4, 6 or 8").arg(state->legCount);
-    auto learner = std::make_unique<Learner>(method, settings, body,
-                                             GaitSpec{dphi, m_requestedGait.theta}, seed);
+    const LegLayout body = state ? LegLayout::symmetric(state->legCount / 2) : legs;
+    if ((failed & ~body.all()).any() || (failed.any() && failed == body.all()))
+        return QStringLiteral("the failed legs do not fit the %1")
+            .arg(QString::fromStdString(body.bodyName()));
+    if (state && state->failed != failed)
+        return QStringLiteral("the state's failed legs are not the session's");
+    auto learner = std::make_unique<Learner>(method, settings, body, gait, seed);
     if (state) {
         if (const auto error = learner->restore(*state))
             return QString::fromStdString(*error);
+    } else if (const auto error = learner->setFailedLegs(failed)) {
+        return QString::fromStdString(*error);
     }
     const bool methodChange = method != m_learner->method();
-    const bool bodyChange = learner->legs() != legs();
     m_learner = std::move(learner);
-    m_requestedGait = m_learner->gait();
+    m_requestedGait = gait;
+    m_adapt = adapt;
     m_legLoss.reset();
-    if (bodyChange || m_learner->failedLegs().any()) {
-        HexapodConfig robot = HexapodConfig::forLegs(m_learner->legs());
-        for (int leg = 0; leg < robot.legs.count(); ++leg)
-            robot.disabled[leg] = m_learner->failedLegs()[leg];
-        m_walk.reset(robot);
+    HexapodConfig robot = HexapodConfig::forLegs(body);
+    for (int leg = 0; leg < body.count(); ++leg)
+        robot.disabled[leg] = failed[leg];
+    m_walk.reset(robot);
+    if (failed.any()) {
+        m_legLoss = LegLoss{};
+        applyLegs(); // the adapted gait and the feet for the legs that are left
     }
     stateReplaced();
     if (methodChange)
         emit methodChanged(method);
-    emit dphiChanged(dphi);
+    emit dphiChanged(gait.dphi);
     emit settingsChanged();
+    emit bodyChanged();
     emit configurationChanged();
     return {};
 }

@@ -131,6 +131,13 @@ public:
     QString configure(gaitlab::Method method, double dphi, std::uint64_t seed,
                       const gaitlab::Settings &settings,
                       const std::optional<gaitlab::LearnerState> &state);
+    // The same with the body (taken from the state when there is one), the gait asked for,
+    // the failed legs and whether the gait adapts to them (a session of format version 2).
+    QString configure(gaitlab::Method method, const gaitlab::LegLayout &legs,
+                      const gaitlab::GaitSpec &gait, std::uint64_t seed,
+                      const gaitlab::Settings &settings,
+                      const std::optional<gaitlab::LearnerState> &state,
+                      const gaitlab::LegMask &failed, bool adapt);
 
     void reset();
     void reset(std::uint64_t seed);

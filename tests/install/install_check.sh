@@ -43,8 +43,9 @@ if [ "$gui" = ON ]; then
             awk '{ printf "%dx%d", $3 * 256 + $4, $7 * 256 + $8 }')
         [ "$dims" = "${size}x$size" ] || fail "$png is $dims, not ${size}x$size"
     done
-    [ "$(find "$prefix/share/gaitlab/presets" -name '*.gaitlab' | wc -l)" -eq 6 ] ||
-        fail "the six presets are not in share/gaitlab/presets"
+    [ "$(find "$prefix/share/gaitlab/presets" -name '*.gaitlab' | wc -l)" -eq \
+        "$(find "$(dirname "$0")/../../resources/presets" -name '*.gaitlab' | wc -l)" ] ||
+        fail "the presets are not all in share/gaitlab/presets"
     grep -q '<svg' "$prefix/share/icons/hicolor/scalable/apps/$appid.svg" || fail "icon is no SVG"
 fi
 unexpected=$(cd "$prefix" && find . -type f | grep -Ev '^\./(bin/gaitlab(-cli)?|share/(man/man1|bash-completion/completions|doc/gaitlab|applications|metainfo|icons/hicolor|gaitlab/presets)/.*)$')

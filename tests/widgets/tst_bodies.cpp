@@ -6,6 +6,7 @@
 
 #include "gaitplanepicker.h"
 #include "hexapodview.h"
+#include "sessionfile.h"
 #include "simulation.h"
 #include "widgettesting.h"
 
@@ -29,6 +30,8 @@ private slots:
     void pickerPaintsTheSweepBehind();
     void clickingAFootBreaksAndMendsItsLeg_data();
     void clickingAFootBreaksAndMendsItsLeg();
+    void versionOneSessionsAreTheHexapod();
+    void versionTwoSessionsKeepBodyThetaAndFailedLegs();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -245,6 +248,66 @@ void TestBodies::clickingAFootBreaksAndMendsItsLeg()
                       view.toView(sim.world().footPosition(leg)).toPoint());
     QVERIFY(!sim.failedLegs()[leg]);
     QVERIFY(sim.world().legEnabled(leg));
+}
+
+void TestBodies::versionOneSessionsAreTheHexapod()
+{
+    QString error;
+    const auto session = SessionFile::fromJson(
+        R"({"format": "gaitlab-session", "version": 1, "method": "plm", "dphi": 1, "seed": 3})",
+        &error);
+    QVERIFY2(session, qPrintable(error));
+    QCOMPARE(session->legs.count(), 6);
+    QCOMPARE(session->theta, kPi);
+    QVERIFY(session->failedLegs.none());
+    QVERIFY(session->adapt);
+}
+
+void TestBodies::versionTwoSessionsKeepBodyThetaAndFailedLegs()
+{
+    Simulation sim;
+    QVERIFY(sim.setBody(LegLayout::symmetric(4)).isEmpty());
+    QVERIFY(sim.setGait({1.2, 0.5}).isEmpty());
+    QVERIFY(sim.setLegFailed(2, true).isEmpty());
+    sim.step(600);
+    Session session;
+    session.method = sim.method();
+    session.legs = sim.legs();
+    session.dphi = sim.requestedGait().dphi;
+    session.theta = sim.requestedGait().theta;
+    session.failedLegs = sim.failedLegs();
+    session.adapt = sim.adapts();
+    session.seed = sim.seed();
+    session.settings = sim.settings();
+    session.state = sim.state();
+    QString error;
+    const auto loaded = SessionFile::fromJson(SessionFile::toJson(session), &error);
+    QVERIFY2(loaded, qPrintable(error));
+    QCOMPARE(loaded->legs.count(), 8);
+    QCOMPARE(loaded->theta, 0.5);
+    QVERIFY(loaded->failedLegs[2]);
+    QCOMPARE(loaded->state->legCount, 8);
+
+    Simulation resumed;
+    QVERIFY2(resumed
+                 .configure(loaded->method, loaded->legs, {loaded->dphi, loaded->theta},
+                            loaded->seed, loaded->settings, loaded->state, loaded->failedLegs,
+                            loaded->adapt)
+                 .isEmpty(),
+             "configure refused the session");
+    QCOMPARE(resumed.legs().count(), 8);
+    QCOMPARE(resumed.iteration(), sim.iteration());
+    QVERIFY(resumed.failedLegs()[2]);
+    QVERIFY(!resumed.world().legEnabled(2));
+    QCOMPARE(resumed.gaitSpec().dphi, sim.gaitSpec().dphi); // the same adapted gait
+    QCOMPARE(resumed.gaitSpec().theta, sim.gaitSpec().theta);
+    for (int leg = 0; leg < 8; ++leg)
+        QCOMPARE(resumed.state().m[leg], sim.state().m[leg]);
+    // Both go on with the same numbers.
+    sim.step(200);
+    resumed.step(200);
+    for (int leg = 0; leg < 8; ++leg)
+        QCOMPARE(resumed.state().w[leg], sim.state().w[leg]);
 }
 
 QTEST_MAIN(TestBodies)

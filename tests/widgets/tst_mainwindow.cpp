@@ -216,13 +216,25 @@ void TestMainWindow::presetsLoad()
     MainWindow window;
     QString error;
     QVERIFY2(window.openSession(path, &error), qPrintable(error));
+    const auto session = SessionFile::load(path, &error);
+    QVERIFY2(session, qPrintable(error));
+    const Simulation *sim = window.simulation();
     const QString name = QFileInfo(path).completeBaseName();
-    QCOMPARE(QString::fromLatin1(methodName(window.simulation()->method())),
-             name.section(QLatin1Char('-'), 0, 0));
-    const double dphi = name.endsWith(QLatin1String("wave"))         ? kPi / 3.0
-                        : name.endsWith(QLatin1String("transition")) ? 2.0 * kPi / 3.0
-                                                                     : kPi;
-    QVERIFY(std::abs(window.simulation()->dphi() - dphi) < 1e-12);
+    QCOMPARE(QString::fromLatin1(methodName(sim->method())), name.section(QLatin1Char('-'), 0, 0));
+    QCOMPARE(sim->method(), session->method);
+    QCOMPARE(sim->legs().count(), session->legs.count());
+    QCOMPARE(sim->requestedGait().dphi, session->dphi);
+    QCOMPARE(sim->requestedGait().theta, session->theta);
+    QCOMPARE(sim->failedLegs(), session->failedLegs);
+    // The names say the gait: the thesis's three by their dphi, the others by theirs.
+    const std::optional<GaitSpec> named =
+        findGait(sim->legs(), name.section(QLatin1Char('-'), -1).toStdString());
+    if (named && session->failedLegs.none()) {
+        QCOMPARE(sim->gaitSpec().dphi, named->dphi);
+        QCOMPARE(sim->gaitSpec().theta, named->theta);
+    }
+    if (session->failedLegs.any()) // a lost leg: the learner follows the adapted gait
+        QVERIFY(sim->gaitSpec().dphi < session->dphi);
 }
 
 void TestMainWindow::divergencePausesWithABanner()

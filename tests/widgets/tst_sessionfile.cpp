@@ -337,19 +337,32 @@ void TestSessionFile::presetsInTheQrcLoad()
             QVERIFY2(session, qPrintable(error));
             QVERIFY(!session->state);
             QVERIFY(!session->name.isEmpty());
-            // The file name says method and gait.
+            // The file name says method, body (six legs when not named) and gait, or that a
+            // leg is lost.
             const QStringList parts = QFileInfo(alias).baseName().split(QLatin1Char('-'));
-            QCOMPARE(parts.size(), 2);
+            QVERIFY(parts.size() >= 2);
             QCOMPARE(QString::fromLatin1(gaitlab::methodName(session->method)), parts[0]);
-            QCOMPARE(session->dphi, *gaitlab::parseDphi(parts[1].toStdString()));
+            const QString body = parts.size() > 2 ? parts[1] : QStringLiteral("hexapod");
+            QCOMPARE(QString::fromStdString(session->legs.bodyName()), body);
+            if (parts.endsWith(QStringLiteral("lost"))) {
+                QVERIFY(session->failedLegs.any());
+            } else {
+                const auto gait = gaitlab::findGait(session->legs, parts.last().toStdString());
+                QVERIFY2(gait, qPrintable(alias));
+                QCOMPARE(session->dphi, gait->dphi);
+                QCOMPARE(session->theta, gait->theta);
+            }
             aliases << alias;
         }
     }
     QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
     aliases.sort();
     QCOMPARE(aliases,
-             QStringList({"plm-transition.gaitlab", "plm-tripod.gaitlab", "plm-wave.gaitlab",
-                          "snm-transition.gaitlab", "snm-tripod.gaitlab", "snm-wave.gaitlab"}));
+             QStringList({"plm-hexapod-leg-lost.gaitlab", "plm-octopod-wave.gaitlab",
+                          "plm-quadruped-bound.gaitlab", "plm-quadruped-trot.gaitlab",
+                          "plm-ripple.gaitlab", "plm-transition.gaitlab", "plm-tripod.gaitlab",
+                          "plm-wave.gaitlab", "snm-transition.gaitlab", "snm-tripod.gaitlab",
+                          "snm-wave.gaitlab"}));
     // Every preset on disk is listed.
     QStringList onDisk = QDir(root + QStringLiteral("/presets"))
                              .entryList({QStringLiteral("*.gaitlab")}, QDir::Files, QDir::Name);
@@ -399,7 +412,7 @@ void TestSessionFile::refusesBadInput_data()
     QTest::newRow("type: seed signed string")
         << edited(R"("seed": "7")", R"("seed": "-7")") << R"(seed must be a whole number)";
     QTest::newRow("type: version string")
-        << edited(R"("version": 1)", R"("version": "1")") << "version must be a whole number";
+        << edited(R"("version": 2)", R"("version": "2")") << "version must be a whole number";
     QTest::newRow("type: name number")
         << edited(R"("name": "valid")", R"("name": 5)") << "name must be a string";
     QTest::newRow("type: settings array") << edited(R"("settings": \{[^}]*\})", R"("settings": [])")
@@ -425,7 +438,7 @@ void TestSessionFile::refusesBadInput_data()
         const QByteArray row = QByteArray("missing: ") + key;
         QTest::newRow(row.constData())
             << (QByteArray(key) == "version"
-                    ? edited(R"(,\n\s*"version": 1)", QString())
+                    ? edited(R"(,\n\s*"version": 2)", QString())
                     : edited(QStringLiteral(R"(\n\s*"%1": [^\n]*,)").arg(QLatin1String(key)),
                              QString()))
             << (QByteArray(key) == "format"
@@ -477,8 +490,29 @@ void TestSessionFile::refusesBadInput_data()
     QTest::newRow("huge: iteration") << edited(R"("iteration": \d+)", R"("iteration": 1e300)")
                                      << R"(state.iteration = 1e\+300 is not a whole number)";
     QTest::newRow("huge: version")
-        << edited(R"("version": 1)", R"("version": 2)")
-        << "version = 2: this GaitLab reads session files of version 1 only";
+        << edited(R"("version": 2)", R"("version": 3)")
+        << "version = 3: this GaitLab reads session files of versions 1 to 2";
+    // Format version 2: the body (SPEC §12).
+    QTest::newRow("body: legs 5") << edited(R"("legs": 6)", R"("legs": 5)")
+                                  << "legs = 5: a body has 4, 6 or 8 legs";
+    QTest::newRow("body: legs string")
+        << edited(R"("legs": 6)", R"("legs": "6")") << "legs must be a whole number";
+    QTest::newRow("body: theta 7") << edited(R"("theta": [^,]*)", R"("theta": 7)")
+                                   << R"(theta = 7 is outside the allowed range \[0, 2pi\))";
+    QTest::newRow("body: failed leg 7")
+        << edited(R"("failed_legs": \[\s*\])", R"("failed_legs": [7])")
+        << "failed_legs: 7 is not a leg number 1-6 of the hexapod";
+    QTest::newRow("body: failed leg twice")
+        << edited(R"("failed_legs": \[\s*\])", R"("failed_legs": [2, 2])") << "listed twice";
+    QTest::newRow("body: every leg failed")
+        << edited(R"("failed_legs": \[\s*\])", R"("failed_legs": [1, 2, 3, 4, 5, 6])")
+        << "at least one leg must keep working";
+    QTest::newRow("body: adapt number")
+        << edited(R"("adapt": true)", R"("adapt": 1)") << "adapt must be";
+    QTest::newRow("body: state of another body")
+        << edited(R"("legs": 6)", R"("legs": 8)") << R"(state.w must hold exactly 8 entries)";
+    QTest::newRow("body: keys in a version-1 file")
+        << edited(R"("version": 2)", R"("version": 1)") << R"(is not a known field)";
     QTest::newRow("huge: name")
         << edited(R"("name": "valid")",
                   QStringLiteral(R"("name": "%1")").arg(QString(201, QLatin1Char('x'))))
