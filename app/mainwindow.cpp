@@ -22,6 +22,7 @@
 
 #include "atomicfile.h"
 #include "autosave.h"
+#include "bodypanel.h"
 #include "gaitdiagram.h"
 #include "hexapodview.h"
 #include "limitcycleview.h"
@@ -199,6 +200,27 @@ void MainWindow::buildDocks()
     m_metricsDock->setObjectName(QStringLiteral("metricsDock"));
     m_metricsDock->setWidget(metricsScroll);
     addDockWidget(Qt::RightDockWidgetArea, m_metricsDock);
+
+    // SPEC §12: the body, the gait plane and lost legs, beside the metrics.
+    m_body = new BodyPanel;
+    m_body->setSimulation(m_simulation);
+    m_bodyDock = new QDockWidget(tr("Body and gait"), this);
+    m_bodyDock->setObjectName(QStringLiteral("bodyDock"));
+    m_bodyDock->setWidget(m_body);
+    addDockWidget(Qt::RightDockWidgetArea, m_bodyDock);
+    tabifyDockWidget(m_metricsDock, m_bodyDock);
+    m_metricsDock->raise();
+    connect(m_body, &BodyPanel::refused, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 8000); });
+    connect(m_hexapod, &HexapodView::legToggled, this,
+            [this](int leg, bool failed, const QString &refusal) {
+                statusBar()->showMessage(
+                    refusal.isEmpty()
+                        ? (failed ? tr("Leg %1 broken: the gait re-organises").arg(leg + 1)
+                                  : tr("Leg %1 mended").arg(leg + 1))
+                        : refusal,
+                    8000);
+            });
 }
 
 void MainWindow::buildMenus()

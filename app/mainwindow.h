@@ -9,6 +9,7 @@ class GaitDiagram;
 class HexapodView;
 class LimitCycleView;
 class MessageBanner;
+class BodyPanel;
 class MetricsPanel;
 class ParameterPanel;
 class PhaseCircleView;
@@ -100,6 +101,8 @@ private:
     QSplitter *m_bottomRight = nullptr;
     QDockWidget *m_panelDock = nullptr;
     QDockWidget *m_metricsDock = nullptr;
+    QDockWidget *m_bodyDock = nullptr;
+    BodyPanel *m_body = nullptr;
     QLabel *m_statusLabel = nullptr;
     Autosave *m_autosave = nullptr;
     QString m_sessionName;

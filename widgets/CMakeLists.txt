@@ -5,6 +5,7 @@ add_library(gaitlab_widgets STATIC
     decimatedhistory.h
     gaitdiagram.cpp gaitdiagram.h
     gaitplanepicker.cpp gaitplanepicker.h
+    bodypanel.cpp bodypanel.h
     hexapodview.cpp hexapodview.h
     legpalette.h
     limitcycleview.cpp limitcycleview.h

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "simulation.h"
 
@@ -162,17 +163,24 @@ void GaitPlanePicker::paintEvent(QPaintEvent *)
     painter.drawText(QRectF(4, 2, kLeft + 60, 16), Qt::AlignLeft | Qt::AlignVCenter,
                      tr("θ  (%1)").arg(QString::fromStdString(legs().bodyName())));
 
-    // Named gaits: hollow squares with their names.
-    for (const NamedGait &named : m_named) {
+    // Named gaits: hollow squares with their names; one name per point, the body's own
+    // (a hexapod's alternating gait is its tripod), above the marker at the right edge.
+    for (std::size_t i = 0; i < m_named.size(); ++i) {
+        const NamedGait &named = m_named[i];
+        if (std::string(named.name) == "alternating" &&
+            std::any_of(m_named.begin(), m_named.end(), [&](const NamedGait &other) {
+                return &other != &named && other.gait == named.gait;
+            }))
+            continue;
         const QPointF at = pointFor(named.gait);
         painter.setPen(QPen(QColor(0x44, 0x44, 0x44), 1.5));
         painter.setBrush(palette().base());
         painter.drawRect(QRectF(at.x() - kMarkerRadius, at.y() - kMarkerRadius, 2 * kMarkerRadius,
                                 2 * kMarkerRadius));
         const bool rightEdge = at.x() > plot.right() - 60;
-        painter.drawText(QRectF(rightEdge ? at.x() - 80 : at.x() + 8, at.y() - 16, 72, 14),
-                         rightEdge ? (Qt::AlignRight | Qt::AlignVCenter)
-                                   : (Qt::AlignLeft | Qt::AlignVCenter),
+        const QRectF label = rightEdge ? QRectF(at.x() - 76, at.y() - 24, 72, 14)
+                                       : QRectF(at.x() + 8, at.y() - 18, 72, 14);
+        painter.drawText(label, (rightEdge ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignVCenter,
                          QString::fromLatin1(named.name));
     }
 

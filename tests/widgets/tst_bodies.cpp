@@ -4,6 +4,9 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <QCheckBox>
+
+#include "bodypanel.h"
 #include "gaitplanepicker.h"
 #include "hexapodview.h"
 #include "sessionfile.h"
@@ -32,6 +35,7 @@ private slots:
     void clickingAFootBreaksAndMendsItsLeg();
     void versionOneSessionsAreTheHexapod();
     void versionTwoSessionsKeepBodyThetaAndFailedLegs();
+    void panelFollowsTheBodyAndBreaksLegs();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -308,6 +312,42 @@ void TestBodies::versionTwoSessionsKeepBodyThetaAndFailedLegs()
     resumed.step(200);
     for (int leg = 0; leg < 8; ++leg)
         QCOMPARE(resumed.state().w[leg], sim.state().w[leg]);
+}
+
+void TestBodies::panelFollowsTheBodyAndBreaksLegs()
+{
+    Simulation sim;
+    BodyPanel panel;
+    panel.setSimulation(&sim);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(panel.legBox(5)->isVisible());
+    QVERIFY(!panel.legBox(6)->isVisible());
+    QVERIFY(sim.setBody(LegLayout::symmetric(4)).isEmpty());
+    QVERIFY(panel.legBox(7)->isVisible());
+    QCOMPARE(panel.legBox(7)->text(),
+             QStringLiteral("8 R3")); // the pair behind the front middle one
+    // Unticking a leg breaks it, and the adaptation is said.
+    panel.legBox(4)->setChecked(false);
+    QVERIFY(sim.failedLegs()[4]);
+    QVERIFY(panel.adaptationText().startsWith(QStringLiteral("Adapted")));
+    // A click on the robot's foot shows in the box.
+    QVERIFY(sim.setLegFailed(4, false).isEmpty());
+    QVERIFY(panel.legBox(4)->isChecked());
+    // Without adaptation the gait stays.
+    panel.adaptBox()->setChecked(false);
+    QVERIFY(!sim.adapts());
+    panel.legBox(1)->setChecked(false);
+    QCOMPARE(sim.gaitSpec(), sim.requestedGait());
+    QVERIFY(panel.adaptationText().startsWith(QStringLiteral("Legs dropped")));
+    // The last leg cannot go: refused, said, and the box ticks again.
+    QVERIFY(sim.setBody(LegLayout::symmetric(2)).isEmpty());
+    QSignalSpy refused(&panel, &BodyPanel::refused);
+    for (int leg = 0; leg < 4; ++leg)
+        panel.legBox(leg)->setChecked(false);
+    QCOMPARE(refused.count(), 1);
+    QVERIFY(panel.legBox(3)->isChecked());
+    QVERIFY(!sim.failedLegs()[3]);
 }
 
 QTEST_MAIN(TestBodies)
