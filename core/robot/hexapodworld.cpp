@@ -17,11 +17,14 @@ constexpr double kMaxSubstep = 0.005; // s
 constexpr int kMaxSubsteps = 200;
 constexpr int kVelocityIterations = 12;
 constexpr int kPositionIterations = 6;
-constexpr double kFootRadius = 0.012;   // m, only for drawing and the fixture
 constexpr double kMaxStanceSpeed = 1.0; // m/s, a cap for absurd periods
 constexpr double kMaxSwingSpeed = 3.0;  // m/s
 constexpr double kHandoverIterations = 2.0;
-constexpr double kTravelLimit = 0.85; // hard stops at +-0.85 step lengths from neutral
+// A stance leg's spring-damper: stiff enough that the anchor trails its foot by about a
+// millimetre under the trunk's drag (a few tenths of a newton), damped near critically.
+constexpr double kLegStiffness = 400.0; // N/m
+constexpr double kLegDamping = 25.0;    // N s/m
+constexpr double kMaxStretch = 0.5;     // step lengths a foot may lag its anchor before it slips
 
 b2Vec2 toB2(Point2 p)
 {
@@ -148,9 +151,6 @@ void HexapodWorld::build()
     m_legs = {};
     m_world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
 
-    b2BodyDef groundDef;
-    m_ground = m_world->CreateBody(&groundDef);
-
     b2BodyDef trunkDef;
     trunkDef.type = b2_dynamicBody;
     trunkDef.position.Set(0.0f, 0.0f);
@@ -164,48 +164,18 @@ void HexapodWorld::build()
                  static_cast<float>(0.5 * m_config.trunkWidth * kScale));
     b2FixtureDef trunkFixture;
     trunkFixture.shape = &box;
-    trunkFixture.density = static_cast<float>(
-        m_config.trunkMass / (m_config.trunkLength * m_config.trunkWidth * kScale * kScale));
+    // The legs' moving mass rides with the trunk.
+    const double mass = m_config.trunkMass + legCount() * m_config.footMass;
+    trunkFixture.density =
+        static_cast<float>(mass / (m_config.trunkLength * m_config.trunkWidth * kScale * kScale));
     trunkFixture.filter.maskBits = 0; // nothing collides: the view is from above
     m_trunk->CreateFixture(&trunkFixture);
 
     for (int i = 0; i < legCount(); ++i) {
         Leg &leg = m_legs[i];
         const Point2 neutral = neutralLocal(i);
-        b2BodyDef footDef;
-        footDef.type = b2_dynamicBody;
         // The trunk starts at the origin, heading +x; a shifted foot starts at its shift.
-        footDef.position = toB2({neutral.x + m_config.footShift[i], neutral.y});
-        footDef.allowSleep = false;
-        leg.foot = m_world->CreateBody(&footDef);
-        b2CircleShape circle;
-        circle.m_radius = static_cast<float>(kFootRadius * kScale);
-        b2FixtureDef footFixture;
-        footFixture.shape = &circle;
-        footFixture.density = 1.0f;
-        footFixture.filter.maskBits = 0;
-        leg.foot->CreateFixture(&footFixture);
-        b2MassData mass;
-        mass.mass = static_cast<float>(m_config.footMass);
-        mass.center.SetZero();
-        const double gyration = 0.02 * kScale; // a leg is not a point
-        mass.I = static_cast<float>(m_config.footMass * gyration * gyration);
-        leg.foot->SetMassData(&mass);
-
-        b2PrismaticJointDef drive;
-        drive.Initialize(m_trunk, leg.foot, toB2(neutral), b2Vec2(1.0f, 0.0f));
-        drive.localAnchorB.SetZero(); // translation = the foot's excursion from neutral
-        drive.enableMotor = true;
-        drive.enableLimit = true;
-        const double shift = m_config.footShift[i];
-        drive.lowerTranslation =
-            static_cast<float>((shift - kTravelLimit * m_config.stepLength) * kScale);
-        drive.upperTranslation =
-            static_cast<float>((shift + kTravelLimit * m_config.stepLength) * kScale);
-        drive.maxMotorForce = static_cast<float>(m_config.maxLegForce * kScale);
-        drive.motorSpeed = 0.0f;
-        leg.drive = static_cast<b2PrismaticJoint *>(m_world->CreateJoint(&drive));
-
+        leg.local = {neutral.x + m_config.footShift[i], neutral.y};
         if (!m_config.disabled[i])
             touchDown(i);
     }
@@ -220,11 +190,10 @@ void HexapodWorld::build()
 void HexapodWorld::touchDown(int i)
 {
     Leg &leg = m_legs[i];
-    if (leg.pin)
+    if (leg.stance)
         return;
-    b2RevoluteJointDef pin;
-    pin.Initialize(m_ground, leg.foot, leg.foot->GetPosition());
-    leg.pin = static_cast<b2RevoluteJoint *>(m_world->CreateJoint(&pin));
+    leg.ground = toWorld(leg.local);
+    leg.anchor = leg.local; // no force at touchdown
     leg.stance = true;
     leg.swingElapsed = 0.0;
     leg.swingTime = 0.0;
@@ -233,10 +202,9 @@ void HexapodWorld::touchDown(int i)
 void HexapodWorld::liftOff(int i)
 {
     Leg &leg = m_legs[i];
-    if (leg.pin) {
-        m_world->DestroyJoint(leg.pin);
-        leg.pin = nullptr;
-    }
+    if (leg.stance)
+        leg.local = fromB2(m_trunk->GetLocalPoint(toB2(leg.ground)));
+    leg.swingFrom = leg.local;
     leg.stance = false;
     leg.swingElapsed = 0.0;
     leg.swingTime = 0.0;
@@ -318,36 +286,70 @@ void HexapodWorld::step(double dt, const GaitCommand &command)
     const int substeps =
         std::clamp(static_cast<int>(std::ceil(dt / kMaxSubstep - 1e-9)), 1, kMaxSubsteps);
     const double h = dt / substeps;
-    const double limit = kTravelLimit * m_config.stepLength;
     for (int s = 0; s < substeps; ++s) {
         for (int i = 0; i < legCount(); ++i) {
             Leg &leg = m_legs[i];
-            const double x = static_cast<double>(leg.drive->GetJointTranslation()) / kScale;
+            const Point2 neutral = neutralLocal(i);
             const double shift = m_config.footShift[i];
-            // The leg's hard travel range around its (shifted) neutral point; after the step
-            // length shrank or the shift moved, a foot outside the new range keeps its
-            // excursion as the limit until it is back inside.
-            const double lo = shift - limit, hi = shift + limit;
-            leg.lower = x >= lo ? lo : std::max(leg.lower, x);
-            leg.upper = x <= hi ? hi : std::min(leg.upper, x);
-            leg.drive->SetLimits(static_cast<float>(leg.lower * kScale),
-                                 static_cast<float>(leg.upper * kScale));
-            double speed = 0.0;
             if (leg.stance) {
-                speed = x > shift + posteriorLimit ? -stanceSpeed : 0.0;
+                // The leg carries its anchor backwards, to the PEP and a little past it.
+                const double before = leg.anchor.x;
+                leg.anchor.x =
+                    std::max(leg.anchor.x - stanceSpeed * h, neutral.x + shift + posteriorLimit);
+                leg.anchor.y = neutral.y;
+                const b2Vec2 anchor = m_trunk->GetWorldPoint(toB2(leg.anchor));
+                const Point2 at = fromB2(anchor);
+
+                // The anchor's own velocity: the trunk's at that point plus the leg's sweep.
+                const b2Vec2 sweep = m_trunk->GetWorldVector(
+                    b2Vec2(static_cast<float>((leg.anchor.x - before) / h * kScale), 0.0f));
+                const Point2 velocity =
+                    fromB2(m_trunk->GetLinearVelocityFromWorldPoint(anchor) + sweep);
+                Point2 force{kLegStiffness * (leg.ground.x - at.x) - kLegDamping * velocity.x,
+                             kLegStiffness * (leg.ground.y - at.y) - kLegDamping * velocity.y};
+                const double magnitude = std::hypot(force.x, force.y);
+                if (magnitude > m_config.maxLegForce) { // what one leg's drive can exert
+                    force.x *= m_config.maxLegForce / magnitude;
+                    force.y *= m_config.maxLegForce / magnitude;
+                }
+                // Box2D forces are in kg dm / s^2.
+                m_trunk->ApplyForce(b2Vec2(static_cast<float>(force.x * kScale),
+                                           static_cast<float>(force.y * kScale)),
+                                    anchor, true);
             } else {
+                // Swing: from where it lifted to the AEP, arriving when the swing time is up;
+                // a lifted foot waiting for its trigger (or a failed leg) rests at neutral.
                 const bool swinging = legEnabled(i) && leg.swingTime > 0.0;
-                const double target = shift + (swinging ? 0.5 * m_config.stepLength : 0.0);
+                const Point2 target{
+                    neutral.x + shift + (swinging ? 0.5 * m_config.stepLength : 0.0), neutral.y};
                 const double remaining = swinging ? leg.swingTime - leg.swingElapsed : 0.0;
-                speed = std::clamp((target - x) / std::max(remaining, h), -kMaxSwingSpeed,
-                                   kMaxSwingSpeed);
+                const double step = std::min(1.0, h / std::max(remaining, h));
+                const double reach =
+                    std::min(1.0, kMaxSwingSpeed * h /
+                                      std::max(1e-12, std::hypot(target.x - leg.local.x,
+                                                                 target.y - leg.local.y)));
+                const double t = std::min(step, reach);
+                leg.local.x += t * (target.x - leg.local.x);
+                leg.local.y += t * (target.y - leg.local.y);
             }
-            leg.drive->SetMotorSpeed(static_cast<float>(speed * kScale));
         }
         m_world->Step(static_cast<float>(h), kVelocityIterations, kPositionIterations);
-        for (int i = 0; i < legCount(); ++i)
-            if (!m_legs[i].stance)
-                m_legs[i].swingElapsed += h;
+        for (int i = 0; i < legCount(); ++i) {
+            Leg &leg = m_legs[i];
+            if (!leg.stance) {
+                leg.swingElapsed += h;
+                continue;
+            }
+            // A leg stretches only so far: beyond that its foot slips after the trunk (only
+            // absurd periods or steps get there).
+            const Point2 at = toWorld(leg.anchor);
+            const double stretch = std::hypot(leg.ground.x - at.x, leg.ground.y - at.y);
+            const double limit = kMaxStretch * m_config.stepLength;
+            if (stretch > limit) {
+                leg.ground.x = at.x + (leg.ground.x - at.x) * limit / stretch;
+                leg.ground.y = at.y + (leg.ground.y - at.y) * limit / stretch;
+            }
+        }
     }
     measure(dt);
 }
@@ -407,7 +409,9 @@ LegSnapshot HexapodWorld::leg(int i) const
     snapshot.stance = leg.stance;
     snapshot.hip = hipPosition(i);
     snapshot.foot = footPosition(i);
-    snapshot.excursion = static_cast<double>(leg.drive->GetJointTranslation()) / kScale;
+    snapshot.excursion =
+        (leg.stance ? fromB2(m_trunk->GetLocalPoint(toB2(leg.ground))).x : leg.local.x) -
+        neutralLocal(i).x;
     snapshot.swingElapsed = leg.swingElapsed;
     snapshot.swingTime = leg.swingTime;
     return snapshot;
@@ -415,7 +419,8 @@ LegSnapshot HexapodWorld::leg(int i) const
 
 Point2 HexapodWorld::footPosition(int i) const
 {
-    return fromB2(m_legs[i].foot->GetPosition());
+    const Leg &leg = m_legs[i];
+    return leg.stance ? leg.ground : toWorld(leg.local);
 }
 
 Point2 HexapodWorld::hipPosition(int i) const

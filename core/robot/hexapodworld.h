@@ -12,8 +12,6 @@
 #include "leglayout.h"
 
 class b2Body;
-class b2PrismaticJoint;
-class b2RevoluteJoint;
 class b2World;
 
 namespace gaitlab {
@@ -73,13 +71,15 @@ struct LegSnapshot
     double swingTime = 0.0;
 };
 
-// The top-down robot (SPEC §8, any body of §12): a zero-gravity b2World seen from above. The trunk
-// is a dynamic body whose damping stands in for ground friction. Each leg is a prismatic joint from
-// the trunk (at the foot's neutral point, axis along the trunk) to a foot body; its motor is the
-// leg drive. A stance foot is pinned to the ground by a revolute joint at its touchdown point and
-// the drive pulls it backwards at stepLength / stanceDuration, so the solver pushes the trunk
-// forwards; a swing foot is unpinned and driven forwards to the anterior extreme position (AEP),
-// arriving when its swing time is up. The trunk is never placed by hand after it is created.
+// The top-down robot (SPEC §8, any body of §12): a zero-gravity b2World seen from above. The
+// trunk is a dynamic body (the legs' mass lumped into it) whose damping stands in for ground
+// friction. A stance foot stays at its touchdown point on the ground; its leg moves the
+// foot's anchor on the trunk backwards at stepLength / stanceDuration and a stiff
+// spring-damper between anchor and foot pushes the trunk forwards. The legs' forces need not
+// balance: with a leg lost, the drag at the centre of mass acts off the centre of the pushing
+// legs and the trunk turns, as a real robot does; an intact robot's turns cancel over a cycle.
+// A swing foot moves with the trunk to the anterior extreme position (AEP), arriving when its
+// swing time is up. The trunk is never placed by hand after it is created.
 //
 // Box2D runs in decimetres (1 unit = 0.1 m) with substeps of at most 5 ms; everything
 // outside this class is in metres. Same configuration and commands, same bits.
@@ -139,16 +139,19 @@ public:
     void draw(HexapodDraw &draw) const;
 
 private:
+    // A leg is a force element, not a joint: in stance a spring-damper pulls the trunk's
+    // anchor point for the foot (which the leg moves backwards along the trunk) towards the
+    // foot's ground point, so the trunk is pushed forwards and can yaw when the forces are
+    // not balanced (a lost leg); in swing the foot moves with the trunk to its AEP.
     struct Leg
     {
-        b2Body *foot = nullptr;
-        b2PrismaticJoint *drive = nullptr;
-        b2RevoluteJoint *pin = nullptr; // the ground joint while in stance
         bool stance = false;
+        Point2 ground;    // world, the touchdown point while in stance
+        Point2 local;     // trunk frame, the foot while in swing
+        Point2 anchor;    // trunk frame, where the leg holds the foot in stance
+        Point2 swingFrom; // trunk frame, the foot at lift-off
         double swingElapsed = 0.0;
         double swingTime = 0.0;
-        double lower = 0.0; // current travel limits, m
-        double upper = 0.0;
     };
 
     void build();
@@ -161,7 +164,6 @@ private:
 
     HexapodConfig m_config;
     std::unique_ptr<b2World> m_world;
-    b2Body *m_ground = nullptr;
     b2Body *m_trunk = nullptr;
     std::array<Leg, kMaxLegs> m_legs{};
     std::vector<Point2> m_hull;

@@ -121,6 +121,28 @@ TEST(HexapodWorld, LearnedAndIdealGaitsWalkForwardsStraight)
         }
 }
 
+// The legs push the trunk through springs, not rails: a robot pushing with one side only turns
+// away from it, the mirror image the other way, while an intact one keeps its heading.
+TEST(HexapodWorld, OneSidedThrustTurnsTheTrunk)
+{
+    const auto heading = [](std::initializer_list<int> disabled) {
+        HexapodConfig config;
+        for (int leg : disabled)
+            config.disabled[leg] = true;
+        HexapodWalk walk(config, true);
+        for (int i = 0; i < 1000; ++i) // 10 s of the ideal wave
+            walk.step({}, 2.2167, {kWave, kPi}, 0.01);
+        return walk.report().headingDriftDeg;
+    };
+    const double leftOnly = heading({1, 3, 4, 5});  // L1 and L3 push
+    const double rightOnly = heading({0, 2, 4, 5}); // R1 and R3 push
+    const double intact = heading({});
+    EXPECT_LT(leftOnly, -10.0); // clockwise: the pushing side is on the left
+    EXPECT_GT(rightOnly, 10.0);
+    EXPECT_NEAR(leftOnly, -rightOnly, 0.25 * std::abs(rightOnly)); // the sides step at other times
+    EXPECT_LT(std::abs(intact), 2.0);
+}
+
 TEST(HexapodWorld, FasterGaitsWithLessSwingOverlapAreFaster)
 {
     for (bool ideal : {false, true}) {

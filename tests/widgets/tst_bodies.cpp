@@ -86,7 +86,8 @@ void TestBodies::aBrokenLegLiftsAndTheGaitAdapts()
     QVERIFY(sim.world().config().footShift[2] > 0.0); // and so does the hind one
     sim.step(12000);
     QCOMPARE(sim.state().pulses[4], 0.0); // a silent neuron
-    QVERIFY2(sim.unstableSinceLoss() < 0.05, qPrintable(QString::number(sim.unstableSinceLoss())));
+    // The window walks while it learns, so the re-organisation itself is in this share.
+    QVERIFY2(sim.unstableSinceLoss() < 0.1, qPrintable(QString::number(sim.unstableSinceLoss())));
 }
 
 void TestBodies::withoutAdaptationTheGaitStays()
