@@ -26,6 +26,7 @@ add_library(gaitlab_core STATIC
     engine/plm/phaseestimator.h
     engine/plm/phaselearnerbatch.cpp engine/plm/phaselearnerbatch.h
     engine/plm/phaseweights.cpp
+    engine/plm/signalphaseestimator.cpp engine/plm/signalphaseestimator.h
     engine/plm/trainingsignal.cpp
     engine/snm/specialnormlearnerbatch.cpp engine/snm/specialnormlearnerbatch.h
     readout/gaitprobe.cpp readout/gaitprobe.h
