@@ -21,11 +21,12 @@ install(TARGETS gaitlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The window (issue 4): the main window is a library so that the widget tests drive it too.
 if(GAITLAB_BUILD_GUI)
+    add_subdirectory(figures)
     add_library(gaitlab_window STATIC
         mainwindow.cpp mainwindow.h
     )
     target_include_directories(gaitlab_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(gaitlab_window PUBLIC gaitlab_widgets Qt6::Widgets)
+    target_link_libraries(gaitlab_window PUBLIC gaitlab_widgets gaitlab_figures Qt6::Widgets)
     target_compile_options(gaitlab_window PRIVATE -Wall -Wextra)
 
     qt_add_executable(gaitlab

@@ -1,6 +1,7 @@
 // gaitlab: the GaitLab window.
 //   gaitlab [--method plm|snm] [--dphi VALUE] [--seed N] [--speed F] [--run]
 //   gaitlab --screenshot FILE.png [--method …] [--dphi …] [--iterations N] [--size WxH]
+//   gaitlab --figures DIR [--only fig14,fig15,…] [--seed N]   (thesis figures, issue 12)
 #include <algorithm>
 #include <cstdio>
 
@@ -13,6 +14,7 @@
 #include "mainwindow.h"
 #include "settings.h"
 #include "simulation.h"
+#include "thesisfigures.h"
 #include "viewexporter.h"
 
 namespace {
@@ -27,6 +29,7 @@ int fail(const QString &message)
 
 int main(int argc, char *argv[])
 {
+    ThesisFigures::preferOffscreen(argc, argv);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("GaitLab"));
     QApplication::setApplicationName(QStringLiteral("GaitLab"));
@@ -67,7 +70,15 @@ int main(int argc, char *argv[])
         QStringLiteral("size"),
         QStringLiteral("Window size for the screenshot, WxH (default 1600x1000)."),
         QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size});
+    const QCommandLineOption figures(
+        QStringLiteral("figures"),
+        QStringLiteral("Write the thesis's results figures and Table 6 into DIR and exit."),
+        QStringLiteral("dir"));
+    const QCommandLineOption only(QStringLiteral("only"),
+                                  QStringLiteral("With --figures: only these, e.g. fig14,fig15."),
+                                  QStringLiteral("figNN,..."));
+    parser.addOptions(
+        {method, dphi, seed, speed, run, screenshot, iterations, size, figures, only});
     // parse(), not process(): a bad command line exits 2 with one "error:" line, like the CLI.
     if (!parser.parse(QApplication::arguments()))
         return fail(parser.errorText());
@@ -82,7 +93,7 @@ int main(int argc, char *argv[])
         return fail(
             QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
 
-    const bool shooting = parser.isSet(screenshot);
+    const bool shooting = parser.isSet(screenshot) || parser.isSet(figures);
     MainWindow window;
     window.setPersistent(!shooting);
     if (!shooting)
@@ -121,6 +132,11 @@ int main(int argc, char *argv[])
                             .arg(parser.value(seed)));
         changed = true;
     }
+    if (parser.isSet(figures) || parser.isSet(only))
+        return parser.isSet(figures)
+                   ? ThesisFigures::runCommandLine(parser.value(figures), parser.value(only),
+                                                   parser.isSet(seed) ? session.seed : 1)
+                   : fail(QStringLiteral("--only applies to --figures only"));
     if (changed) {
         session.name.clear();
         QString error;

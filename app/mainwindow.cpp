@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -35,6 +36,7 @@
 #include "simulation.h"
 #include "statecsv.h"
 #include "sweeppanel.h"
+#include "thesisfigures.h"
 #include "viewexporter.h"
 
 using namespace gaitlab;
@@ -238,6 +240,8 @@ void MainWindow::buildMenus()
     exportMenu->addSeparator();
     exportMenu->addAction(tr("Whole window as PNG…"), this, &MainWindow::exportWindowInteractively);
     exportMenu->addAction(tr("Traces as CSV…"), this, &MainWindow::exportTracesInteractively);
+    file->addAction(tr("Export &thesis figures…"), this,
+                    &MainWindow::exportThesisFiguresInteractively);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -285,9 +289,45 @@ void MainWindow::buildMenus()
                            tr("<h3>GaitLab</h3><p>Self-organizing gait generation for hexapods: "
                               "a Matsuoka CPG with the special-norm (SNM) and phase-learning "
                               "(PLM) learners, and a Box2D hexapod walking with the learned "
-                              "pulses.</p><p>1× real time is %1 iterations per second.</p>")
-                               .arg(Simulation::kIterationsPerSecond));
+                              "pulses.</p><p>The learners are those of %2.</p><p>1× real time "
+                              "is %1 iterations per second.</p>")
+                               .arg(Simulation::kIterationsPerSecond)
+                               .arg(ThesisFigures::citation().toHtmlEscaped()));
     });
+}
+
+void MainWindow::exportThesisFiguresInteractively()
+{
+    const QString directory =
+        QFileDialog::getExistingDirectory(this, tr("Export thesis figures into"), QDir::homePath());
+    if (directory.isEmpty())
+        return;
+    const bool wasRunning = m_simulation->isRunning();
+    m_simulation->pause();
+    QProgressDialog dialog(tr("Regenerating the thesis figures…"), tr("Cancel"), 0,
+                           int(ThesisFigures::ids().size()), this);
+    dialog.setWindowModality(Qt::WindowModal);
+    dialog.setMinimumDuration(0);
+    ThesisFigures figures(m_simulation->seed());
+    QString error;
+    const bool ok = figures.generate(
+        directory, {},
+        [&dialog](int done, int total, const QString &step) {
+            dialog.setMaximum(total);
+            dialog.setValue(done);
+            dialog.setLabelText(tr("Regenerating the thesis figures: %1").arg(step));
+            QApplication::processEvents();
+            return !dialog.wasCanceled();
+        },
+        &error);
+    dialog.reset();
+    if (!ok && error != QLatin1String("cancelled"))
+        QMessageBox::warning(this, tr("Export thesis figures"),
+                             tr("The figures could not be written: %1").arg(error));
+    else if (ok)
+        statusBar()->showMessage(
+            tr("Thesis figures written to %1").arg(QDir(directory).filePath("index.html")), 8000);
+    m_simulation->setRunning(wasRunning);
 }
 
 void MainWindow::updateStatus()

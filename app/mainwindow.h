@@ -78,6 +78,7 @@ private:
     void saveSessionInteractively();
     void exportTracesInteractively();
     void exportWindowInteractively();
+    void exportThesisFiguresInteractively();
     void loadPreset(const QString &resource);
 
     Simulation *m_simulation = nullptr;
