@@ -17,8 +17,29 @@ FigureChart::FigureChart(const QString &title, const QString &xTitle, const QStr
     ChartStyle::prepareView(this);
     m_axisX = ChartStyle::makeAxis(xTitle);
     m_axisY = ChartStyle::makeAxis(yTitle);
+    m_axisX->setLabelFormat(QStringLiteral("%g"));
+    m_axisY->setLabelFormat(QStringLiteral("%g"));
     chart()->addAxis(m_axisX, Qt::AlignBottom);
     chart()->addAxis(m_axisY, Qt::AlignLeft);
+}
+
+void FigureChart::setYTicks(double interval, const QString &format)
+{
+    m_axisY->setTickType(QValueAxis::TicksDynamic);
+    m_axisY->setTickAnchor(0.0);
+    m_axisY->setTickInterval(interval);
+    m_axisY->setLabelFormat(format);
+}
+
+void FigureChart::resizeEvent(QResizeEvent *event)
+{
+    QChartView::resizeEvent(event);
+    if (!m_square)
+        return;
+    // Room for the title above, the axis labels left and below, and the legend.
+    const double side = std::max(50.0, std::min(width() - 80.0, height() - 120.0));
+    chart()->setPlotArea(QRectF((width() - side) / 2.0 + 15.0,
+                                std::max(40.0, (height() - side) / 2.0 - 20.0), side, side));
 }
 
 void FigureChart::attach(QAbstractSeries *series, const QString &name)
@@ -104,7 +125,7 @@ void FigureChart::setYRange(double y0, double y1)
 void FigureChart::setSquare(double x0, double x1, double y0, double y1)
 {
     setRanges(x0, x1, y0, y1);
-    chart()->setMinimumSize(0, 0);
+    m_square = true;
 }
 
 void FigureChart::hideLegend()
@@ -123,8 +144,10 @@ void FigureChart::fitAxes()
         return;
     const double spanX = std::max(m_maxX - m_minX, 1e-9);
     const double spanY = std::max(m_maxY - m_minY, 1e-9);
-    if (!m_fixedX)
-        m_axisX->setRange(m_minX, m_maxX + (spanX < 1e-6 ? 1.0 : 0.0));
+    if (!m_fixedX) {
+        m_axisX->setRange(m_minX - 0.03 * spanX, m_maxX + 0.03 * spanX);
+        m_axisX->applyNiceNumbers();
+    }
     if (!m_fixedY) {
         m_axisY->setRange(m_minY - 0.05 * spanY, m_maxY + 0.05 * spanY);
         m_axisY->applyNiceNumbers();

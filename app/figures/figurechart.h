@@ -34,8 +34,10 @@ public:
     void setRanges(double x0, double x1, double y0, double y1);
     void setXRange(double x0, double x1);
     void setYRange(double y0, double y1);
-    // Equal scales on both axes (a circle stays round) for a square plot.
+    // Equal scales on both axes (a circle stays round): a square plot area.
     void setSquare(double x0, double x1, double y0, double y1);
+    // Ticks every `interval` from 0 with the given label format (e.g. pi/2 for a phase axis).
+    void setYTicks(double interval, const QString &format);
     void hideLegend();
 
     QValueAxis *axisX() const { return m_axisX; }
@@ -46,6 +48,9 @@ public:
     static QList<QPointF> envelope(const std::vector<double> &x, const std::vector<double> &v,
                                    int buckets = 1200);
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     void attach(QAbstractSeries *series, const QString &name);
     void fitAxes();
@@ -54,5 +59,6 @@ private:
     QValueAxis *m_axisY = nullptr;
     bool m_fixedX = false;
     bool m_fixedY = false;
+    bool m_square = false;
     double m_minX = 1e300, m_maxX = -1e300, m_minY = 1e300, m_maxY = -1e300;
 };

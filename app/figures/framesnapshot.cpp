@@ -39,7 +39,7 @@ void FrameSnapshot::paintEvent(QPaintEvent *)
     font.setBold(true);
     font.setPointSizeF(font.pointSizeF() * 1.1);
     painter.setFont(font);
-    const QRectF box(frame.topLeft() + QPointF(6, 6), QSizeF(70, 22));
+    const QRectF box(frame.topRight() + QPointF(-76, 6), QSizeF(70, 22));
     painter.setPen(Qt::NoPen);
     painter.setBrush(QColor(255, 255, 255, 220));
     painter.drawRect(box);

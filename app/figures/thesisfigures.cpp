@@ -483,7 +483,10 @@ ThesisFigure ThesisFigures::phaseLearning(const QString &id)
                        1.2);
         chart->addLine(QStringLiteral("p(t−) at each peak"), orange, runs[k].pBefore, 2.0);
         chart->setXRange(0, double(kLearn));
-        chart->setYRange(sine ? -1.2 : -1.4, 1.1);
+        // p falls to 1 + a0 T before the first learning reset (-5.3 for the sine from a0 = -1).
+        const double lowest = *std::min_element(runs[k].p.begin(), runs[k].p.end());
+        chart->setYRange(std::min(-1.2, std::floor(lowest * 2.0 - 0.2) / 2.0), 1.1);
+        chart->setYTicks(lowest < -2.5 ? 1.0 : 0.5, QStringLiteral("%.1f"));
         figure.page->addPanel(chart, k / 2, k % 2, letter(k));
     }
     figure.caption =
@@ -766,6 +769,8 @@ ThesisFigure ThesisFigures::phaseWeights(int gait, const QString &id)
         }
         full->setRanges(0, double(kShown), 0, kTwoPi);
         close->setRanges(0, double(kCloseUp), 0, kTwoPi);
+        full->setYTicks(kPi / 2.0, QStringLiteral("%.2f"));
+        close->setYTicks(kPi / 2.0, QStringLiteral("%.2f"));
         close->hideLegend();
         if (init > 0)
             full->hideLegend();

@@ -33,3 +33,8 @@ foreach(test tst_sessionfile tst_autosave)
 endforeach()
 target_compile_definitions(tst_sessionfile PRIVATE
     GAITLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+
+# The thesis figures (issue 12): series of each figure, and a whole --figures run's files.
+gaitlab_widget_test(tst_thesisfigures tst_thesisfigures.cpp)
+target_link_libraries(tst_thesisfigures PRIVATE gaitlab_figures)
+set_tests_properties(tst_thesisfigures PROPERTIES TIMEOUT 300)
