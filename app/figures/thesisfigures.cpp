@@ -938,6 +938,7 @@ ThesisFigure ThesisFigures::figure22()
         raw->addLine(QString(), Qt::red, {QPointF(now - window, level), QPointF(now, level)}, 1.2,
                      Qt::DashLine);
     raw->setRanges(std::max(0.0, now - window), now, 0.0, 1.05);
+    raw->setYTicks(0.25, QStringLiteral("%.2f"));
     auto *learning = new PulseChart;
     learning->setSimulation(simulation.get());
     learning->setWindow(window);
@@ -1233,7 +1234,8 @@ void ThesisFigures::preferOffscreen(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         const QByteArray arg(argv[i]);
         headless = headless || arg == "--figures" || arg.startsWith("--figures=") ||
-                   arg == "--screenshot" || arg.startsWith("--screenshot=");
+                   arg == "--screenshot" || arg.startsWith("--screenshot=") || arg == "--only" ||
+                   arg.startsWith("--only=");
     }
     if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
         qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))

@@ -51,7 +51,7 @@ public:
     // The command line: validates --only, writes, prints one line per item and the total time
     // on stderr; returns the exit code (0, or 2 with one "error:" line).
     static int runCommandLine(const QString &directory, const QString &only, std::uint64_t seed);
-    // Before QApplication: --figures or --screenshot without a display use the offscreen
+    // Before QApplication: --figures, --only or --screenshot without a display use the offscreen
     // platform (unless QT_QPA_PLATFORM says otherwise).
     static void preferOffscreen(int argc, char **argv);
 

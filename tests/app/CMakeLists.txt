@@ -26,3 +26,10 @@ if(GAITLAB_BUILD_GUI)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_commandline.sh $<TARGET_FILE:gaitlab>)
     set_tests_properties(gui_commandline PROPERTIES LABELS widgets TIMEOUT 120)
 endif()
+
+if(GAITLAB_BUILD_GUI)
+    # gaitlab --figures (issue 12): a subset into a temporary folder; tst_thesisfigures runs all.
+    add_test(NAME gui_figures
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_figures.sh $<TARGET_FILE:gaitlab>)
+    set_tests_properties(gui_figures PROPERTIES LABELS widgets TIMEOUT 180)
+endif()
