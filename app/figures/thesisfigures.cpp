@@ -247,15 +247,11 @@ ThesisFigure ThesisFigures::figure01()
     const double dt = m_settings.dt;
     Vec4 y = kMatsuokaInitialState;
     PeriodDetector period;
-    std::int64_t i = 0;
-    for (; i < 3000 || !period.hasPeriod(); ++i) {
+    // Settle, then stop at an upward crossing of u1 - u2: the period drawn starts there.
+    for (std::int64_t n = 1;; ++n) {
         y = matsuokaStep(y, cpg, dt);
-        period.feed(y[0] - y[1], double(i + 1) * dt);
-    }
-    // One period from an upward crossing of u1 - u2.
-    while (!period.feed(y[0] - y[1], double(i + 1) * dt)) {
-        y = matsuokaStep(y, cpg, dt);
-        ++i;
+        if (period.feed(y[0] - y[1], double(n) * dt) && n > 3000)
+            break;
     }
     const double T = period.period();
     const int perPeriod = int(std::lround(T / dt));
@@ -648,6 +644,7 @@ ThesisFigure ThesisFigures::pulses(Method method, const QString &id)
 // Figs. 16 and 25: six frames of one cycle of the Box2D robot walking each gait.
 ThesisFigure ThesisFigures::filmstrip(Method method, const QString &id)
 {
+    constexpr std::int64_t kWalk = 2000; // 20 s of robot time before the cycle shown
     ThesisFigure figure;
     figure.id = id;
     figure.title = QStringLiteral("%1 walking: one cycle in six frames").arg(methodLabel(method));
@@ -659,8 +656,12 @@ ThesisFigure ThesisFigures::filmstrip(Method method, const QString &id)
         QSize(1650, 900));
     QStringList measured;
     for (int g = 0; g < 3; ++g) {
-        auto simulation = makeSimulation(method, kGaits[g].dphi, m_seed, m_settings, true);
+        // Learn first, then walk the learned gait from the origin (as gaitlab-cli walk).
+        auto simulation = makeSimulation(method, kGaits[g].dphi, m_seed, m_settings, false);
         simulation->step(kIterations);
+        simulation->setWalking(true);
+        simulation->resetWalk();
+        simulation->step(kWalk);
         const HexapodReport before = simulation->world().report();
         const double T = simulation->learner().cpgPeriod();
         const double dt = simulation->settings().dt;
@@ -683,9 +684,10 @@ ThesisFigure ThesisFigures::filmstrip(Method method, const QString &id)
         view.setSimulation(nullptr);
         const HexapodReport &report = simulation->world().report();
         measured << QStringLiteral("%1: %2 m/s over %3 s (%4 m), minimum stability margin %5 cm, "
-                                   "heading drift %6°, %7")
+                                   "unstable %6% of the time, heading drift %7°, %8")
                         .arg(kGaits[g].name, num(before.speed, 4), num(before.time, 1),
                              num(before.distance, 3), num(100.0 * report.minStabilityMargin, 2),
+                             num(100.0 * report.unstableFraction, 1),
                              num(report.headingDriftDeg, 2),
                              gaitVerdict(simulation->learner().measureGait()));
     }
@@ -693,10 +695,11 @@ ThesisFigure ThesisFigures::filmstrip(Method method, const QString &id)
         QStringLiteral(
             "Plotted: the window's hexapod view (top-down Box2D robot; stance feet filled, swing "
             "feet hollow, support polygon, centre of mass and its trail) at six moments T/6 "
-            "apart of one CPG cycle after %1 iterations of learning and walking with the %2 "
-            "(seed %3), for the transition (a), tripod (b) and wave (c) gaits; stamps are "
-            "seconds:frames at 25 frames per second, as in the thesis.\n"
-            "Measured while learning and walking: %4.\n"
+            "apart of one CPG cycle: the %2 (seed %3) learned %1 iterations, then the robot walked "
+            "the learned gait for 20 s from the origin (as gaitlab-cli walk); transition (a), "
+            "tripod (b) and wave (c) gaits; stamps are seconds:frames at 25 frames per second, as "
+            "in the thesis.\n"
+            "Measured over the walk: %4.\n"
             "Thesis (Fig. %5): six frames of one cycle of each gait of a PhantomX hexapod in "
             "CoppeliaSim, stamped seconds:frames at 25 frames per second; here the Box2D robot "
             "of SPEC §8 replaces the simulator.")
