@@ -302,16 +302,28 @@ void MainWindow::exportThesisFiguresInteractively()
         QFileDialog::getExistingDirectory(this, tr("Export thesis figures into"), QDir::homePath());
     if (directory.isEmpty())
         return;
+    QString error;
+    if (exportThesisFigures(directory, {}, &error))
+        statusBar()->showMessage(
+            tr("Thesis figures written to %1").arg(QDir(directory).filePath("index.html")), 8000);
+    else if (error != QLatin1String("cancelled"))
+        QMessageBox::warning(this, tr("Export thesis figures"),
+                             tr("The figures could not be written: %1").arg(error));
+}
+
+bool MainWindow::exportThesisFigures(const QString &directory, const QStringList &ids,
+                                     QString *error)
+{
     const bool wasRunning = m_simulation->isRunning();
     m_simulation->pause();
     QProgressDialog dialog(tr("Regenerating the thesis figures…"), tr("Cancel"), 0,
-                           int(ThesisFigures::ids().size()), this);
+                           int(ids.isEmpty() ? ThesisFigures::ids().size() : ids.size()), this);
+    dialog.setWindowTitle(tr("Export thesis figures"));
     dialog.setWindowModality(Qt::WindowModal);
     dialog.setMinimumDuration(0);
     ThesisFigures figures(m_simulation->seed());
-    QString error;
     const bool ok = figures.generate(
-        directory, {},
+        directory, ids,
         [&dialog](int done, int total, const QString &step) {
             dialog.setMaximum(total);
             dialog.setValue(done);
@@ -319,15 +331,10 @@ void MainWindow::exportThesisFiguresInteractively()
             QApplication::processEvents();
             return !dialog.wasCanceled();
         },
-        &error);
+        error);
     dialog.reset();
-    if (!ok && error != QLatin1String("cancelled"))
-        QMessageBox::warning(this, tr("Export thesis figures"),
-                             tr("The figures could not be written: %1").arg(error));
-    else if (ok)
-        statusBar()->showMessage(
-            tr("Thesis figures written to %1").arg(QDir(directory).filePath("index.html")), 8000);
     m_simulation->setRunning(wasRunning);
+    return ok;
 }
 
 void MainWindow::updateStatus()

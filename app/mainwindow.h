@@ -52,6 +52,10 @@ public:
     bool openSession(const QString &path, QString *error = nullptr);
     bool saveSession(const QString &path, QString *error = nullptr);
     bool exportTraces(const QString &path, QString *error = nullptr);
+    // The thesis figures (all when ids is empty) with the window's seed, behind a progress
+    // dialog that can cancel (File > Export thesis figures).
+    bool exportThesisFigures(const QString &directory, const QStringList &ids = {},
+                             QString *error = nullptr);
 
     // Pulls every view up to date now (the screenshot mode; normally the frame timer does).
     void refreshViews();

@@ -35,6 +35,7 @@ target_compile_definitions(tst_sessionfile PRIVATE
     GAITLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 
 # The thesis figures (issue 12): series of each figure, and a whole --figures run's files.
-gaitlab_widget_test(tst_thesisfigures tst_thesisfigures.cpp)
-target_link_libraries(tst_thesisfigures PRIVATE gaitlab_figures)
+gaitlab_widget_test(tst_thesisfigures tst_thesisfigures.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
+target_link_libraries(tst_thesisfigures PRIVATE gaitlab_figures gaitlab_window)
+set_target_properties(tst_thesisfigures PROPERTIES AUTORCC ON)
 set_tests_properties(tst_thesisfigures PROPERTIES TIMEOUT 300)

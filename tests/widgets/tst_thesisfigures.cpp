@@ -1,14 +1,18 @@
 #include <chrono>
 
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QLineSeries>
+#include <QMenuBar>
+#include <QProgressDialog>
 #include <QRegularExpression>
 #include <QScatterSeries>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QValueAxis>
 #include <QXmlStreamReader>
 
@@ -16,6 +20,7 @@
 #include "figurechart.h"
 #include "framesnapshot.h"
 #include "limitcycleview.h"
+#include "mainwindow.h"
 #include "phasespeedchart.h"
 #include "pulsechart.h"
 #include "pulsepeakchart.h"
@@ -42,6 +47,7 @@ private slots:
     void figure22AroundTheFirstResets();
     void pulsePeaksOfBothMethods();
     void wholeRunWritesEveryFile();
+    void windowExportsWithAProgressBar();
 
 private:
     static const QLineSeries *line(const FigureChart *chart, const QString &name);
@@ -333,6 +339,44 @@ void TestThesisFigures::wholeRunWritesEveryFile()
     QFile markdown(out.filePath(QStringLiteral("table06.md")));
     QVERIFY(markdown.open(QIODevice::ReadOnly));
     QVERIFY(QString::fromUtf8(markdown.readAll()).contains(QStringLiteral("| 64 |")));
+}
+
+// File > Export thesis figures: the menu entry, and the export behind a progress dialog with the
+// window's seed.
+void TestThesisFigures::windowExportsWithAProgressBar()
+{
+    MainWindow window;
+    window.setPersistent(false);
+    bool found = false;
+    for (QAction *menu : window.menuBar()->actions())
+        if (menu->menu())
+            for (QAction *action : menu->menu()->actions())
+                found = found || action->text() == QStringLiteral("Export &thesis figures…");
+    QVERIFY(found);
+    Session session = window.currentSession();
+    session.seed = 7;
+    session.state.reset();
+    QVERIFY(window.applySession(session));
+    QTemporaryDir dir;
+    int maximum = -1;
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&maximum] {
+        for (QWidget *widget : QApplication::topLevelWidgets())
+            if (auto *dialog = qobject_cast<QProgressDialog *>(widget);
+                dialog && dialog->isVisible())
+                maximum = dialog->maximum();
+    });
+    probe.start(0);
+    QString error;
+    QVERIFY2(window.exportThesisFigures(dir.path(),
+                                        {QStringLiteral("fig13"), QStringLiteral("fig27")}, &error),
+             qPrintable(error));
+    probe.stop();
+    QCOMPARE(maximum, 2);
+    QVERIFY(QImage(QDir(dir.path()).filePath(QStringLiteral("fig27.png"))).width() > 1000);
+    QFile caption(QDir(dir.path()).filePath(QStringLiteral("fig27.txt")));
+    QVERIFY(caption.open(QIODevice::ReadOnly));
+    QVERIFY(caption.readAll().contains("seed 7"));
 }
 
 QTEST_MAIN(TestThesisFigures)
