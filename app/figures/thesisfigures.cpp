@@ -875,6 +875,9 @@ ThesisFigure ThesisFigures::trainingWeights(const QString &id)
             chart->addLine(QStringLiteral("ε of w_sig"), QColor(0xd6, 0x27, 0x28),
                            FigureChart::envelope(x, eps, 800), 1.6);
             chart->setXRange(0, double(kRun));
+            // A radius is never negative: the axis starts at 0.
+            chart->setYRange(
+                0.0, std::ceil(*std::max_element(eps.begin(), eps.end()) * 5.0 + 0.25) / 5.0);
             chart->hideLegend();
             figure.page->addPanel(chart, cpg / 4, cpg % 4, letter(cpg));
         } else {
