@@ -53,6 +53,10 @@ public:
     bool openSession(const QString &path, QString *error = nullptr);
     bool saveSession(const QString &path, QString *error = nullptr);
     bool exportTraces(const QString &path, QString *error = nullptr);
+    // The thesis figures (all when ids is empty) with the window's seed, behind a progress
+    // dialog that can cancel (File > Export thesis figures).
+    bool exportThesisFigures(const QString &directory, const QStringList &ids = {},
+                             QString *error = nullptr);
 
     // Pulls every view up to date now (the screenshot mode; normally the frame timer does).
     void refreshViews();
@@ -79,6 +83,7 @@ private:
     void saveSessionInteractively();
     void exportTracesInteractively();
     void exportWindowInteractively();
+    void exportThesisFiguresInteractively();
     void loadPreset(const QString &resource);
 
     Simulation *m_simulation = nullptr;
