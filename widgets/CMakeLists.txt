@@ -6,6 +6,7 @@ add_library(gaitlab_widgets STATIC
     gaitdiagram.cpp gaitdiagram.h
     gaitplanepicker.cpp gaitplanepicker.h
     bodypanel.cpp bodypanel.h
+    sweepheatmap.cpp sweepheatmap.h
     hexapodview.cpp hexapodview.h
     legpalette.h
     limitcycleview.cpp limitcycleview.h

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "simulation.h"
+#include "sweepheatmap.h"
 
 using namespace gaitlab;
 
@@ -19,14 +20,6 @@ constexpr double kRight = 10.0;
 constexpr double kBottom = 30.0;
 constexpr double kMarkerRadius = 5.5;
 constexpr double kMinDphi = 0.05; // the plane starts just right of 0: dphi is in (0, pi]
-
-QColor rateColor(double rate)
-{
-    // White (never) to a saturated green (every seed): readable under colour-vision deficiency
-    // as a lightness ramp.
-    const double r = std::clamp(rate, 0.0, 1.0);
-    return QColor::fromRgbF(float(1.0 - 0.83 * r), float(1.0 - 0.38 * r), float(1.0 - 0.75 * r));
-}
 
 } // namespace
 
@@ -112,31 +105,16 @@ void GaitPlanePicker::paintEvent(QPaintEvent *)
     painter.fillRect(rect(), palette().base());
     const QRectF plot = plotRect();
 
-    // The sweep behind: one cell per (dphi, theta) around its value.
-    if (!m_sweep.empty()) {
-        std::vector<double> dphis, thetas;
-        for (const SweepSummary &s : m_sweep) {
-            dphis.push_back(s.dphi);
-            thetas.push_back(s.theta);
-        }
-        const auto spacing = [](std::vector<double> v, double whole) {
-            std::sort(v.begin(), v.end());
-            v.erase(std::unique(v.begin(), v.end()), v.end());
-            double step = whole;
-            for (std::size_t i = 1; i < v.size(); ++i)
-                step = std::min(step, v[i] - v[i - 1]);
-            return v.size() > 1 ? step : whole / 12.0;
-        };
-        const double cellW = spacing(dphis, kPi) / kPi * plot.width();
-        const double cellH = spacing(thetas, kTwoPi) / kTwoPi * plot.height();
-        painter.setPen(Qt::NoPen);
-        for (const SweepSummary &s : m_sweep) {
-            const QPointF at = pointFor({s.dphi, s.theta});
-            painter.setBrush(rateColor(s.successRate));
-            painter.drawRect(
-                QRectF(at.x() - cellW / 2, at.y() - cellH / 2, cellW, cellH).intersected(plot));
-        }
-    }
+    // The sweep behind: its success rate, as the sweep tab's heat map paints it.
+    SweepHeatMap::paintCells(
+        painter, plot, m_sweep,
+        [this](double dphi, double theta) {
+            return pointFor({dphi, theta});
+        },
+        [](const SweepSummary &summary) {
+            return SweepHeatMap::cellColor(
+                SweepHeatMap::cellValue(summary, SweepHeatMap::Quantity::Success, 1));
+        });
 
     // Frame and ticks in fractions of pi.
     painter.setPen(QPen(QColor(0x88, 0x88, 0x88), 1.0));

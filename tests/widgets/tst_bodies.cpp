@@ -11,6 +11,7 @@
 #include "hexapodview.h"
 #include "sessionfile.h"
 #include "simulation.h"
+#include "sweepheatmap.h"
 #include "widgettesting.h"
 
 using namespace gaitlab;
@@ -36,6 +37,8 @@ private slots:
     void versionOneSessionsAreTheHexapod();
     void versionTwoSessionsKeepBodyThetaAndFailedLegs();
     void panelFollowsTheBodyAndBreaksLegs();
+    void heatMapPaintsEachGaitsCell_data();
+    void heatMapPaintsEachGaitsCell();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -349,6 +352,50 @@ void TestBodies::panelFollowsTheBodyAndBreaksLegs()
     QCOMPARE(refused.count(), 1);
     QVERIFY(panel.legBox(3)->isChecked());
     QVERIFY(!sim.failedLegs()[3]);
+}
+
+void TestBodies::heatMapPaintsEachGaitsCell_data()
+{
+    QTest::addColumn<int>("quantity");
+    QTest::newRow("success") << int(SweepHeatMap::Quantity::Success);
+    QTest::newRow("mirrored") << int(SweepHeatMap::Quantity::Mirrored);
+    QTest::newRow("convergence") << int(SweepHeatMap::Quantity::Convergence);
+}
+
+void TestBodies::heatMapPaintsEachGaitsCell()
+{
+    QFETCH(int, quantity);
+    // Two gaits: one every seed learns (mirrored never, converged at 2000 of 4000), one none
+    // does (all mirrored, never converged).
+    std::vector<SweepSummary> sweep(2);
+    sweep[0].dphi = 1.0;
+    sweep[0].theta = 1.0;
+    sweep[0].seeds = 4;
+    sweep[0].correct = 4;
+    sweep[0].successRate = 1.0;
+    sweep[0].medianConvergedIteration = 2000;
+    sweep[1].dphi = 2.5;
+    sweep[1].theta = 5.0;
+    sweep[1].seeds = 4;
+    sweep[1].mirrored = 4;
+    SweepHeatMap map;
+    map.resize(420, 320);
+    map.setSummaries(sweep, 4000);
+    map.setQuantity(SweepHeatMap::Quantity(quantity));
+    const QImage image = map.grab().toImage();
+    const QColor first = widgettesting::pixel(image, map.pointFor(1.0, 1.0));
+    const QColor second = widgettesting::pixel(image, map.pointFor(2.5, 5.0));
+    const auto expected = [&](const SweepSummary &s) {
+        return SweepHeatMap::cellColor(
+            SweepHeatMap::cellValue(s, SweepHeatMap::Quantity(quantity), 4000));
+    };
+    QVERIFY2(widgettesting::near(first, expected(sweep[0]), 6), qPrintable(first.name()));
+    QVERIFY2(widgettesting::near(second, expected(sweep[1]), 6), qPrintable(second.name()));
+    if (quantity == int(SweepHeatMap::Quantity::Success))
+        QVERIFY(first.lightness() < second.lightness() - 60); // all seeds dark, none light
+    if (quantity == int(SweepHeatMap::Quantity::Convergence))
+        QCOMPARE(SweepHeatMap::cellValue(sweep[1], SweepHeatMap::Quantity::Convergence, 4000),
+                 -1.0); // never converged: the grey of "never"
 }
 
 QTEST_MAIN(TestBodies)
