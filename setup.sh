@@ -9,7 +9,7 @@ packages=(build-essential cmake ninja-build pkg-config
           qt6-base-dev qt6-charts-dev qt6-svg-dev libgl-dev
           libeigen3-dev libbox2d-dev libgtest-dev libbenchmark-dev
           xvfb xauth clang libclang-rt-14-dev clang-format time
-          desktop-file-utils appstream dpkg-dev man-db)
+          desktop-file-utils appstream dpkg-dev man-db libgif-dev)
 
 install_missing() {
     local missing=()

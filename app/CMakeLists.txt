@@ -27,6 +27,7 @@ if(GAITLAB_BUILD_GUI)
     target_include_directories(gaitlab_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(gaitlab_window PUBLIC gaitlab_widgets Qt6::Widgets)
     target_compile_options(gaitlab_window PRIVATE -Wall -Wextra)
+    target_compile_definitions(gaitlab_window PRIVATE GAITLAB_WINDOW_VERSION="${PROJECT_VERSION}")
 
     qt_add_executable(gaitlab
         main.cpp

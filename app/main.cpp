@@ -23,10 +23,27 @@ int fail(const QString &message)
     return 2;
 }
 
+// Options that need no screen: without a display (and without the user choosing a platform)
+// they run on the offscreen platform instead of aborting in the xcb plugin.
+bool wantsNoScreen(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        for (const char *option :
+             {"-h", "--help", "--help-all", "-v", "--version", "--screenshot", "--record"})
+            if (arg == option || arg.startsWith(QByteArray(option) + '='))
+                return true;
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
+    if (wantsNoScreen(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+        qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("GaitLab"));
     QApplication::setApplicationName(QStringLiteral("GaitLab"));
@@ -58,7 +75,9 @@ int main(int argc, char *argv[])
                                  QStringLiteral("Start learning immediately."));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
-        QStringLiteral("Learn, render the window to FILE.png and exit."), QStringLiteral("file"));
+        QStringLiteral(
+            "Learn, render the window to FILE (.png, .jpg or .svg by its suffix) and exit."),
+        QStringLiteral("file"));
     const QCommandLineOption iterations(
         QStringLiteral("iterations"),
         QStringLiteral("Iterations to learn before the screenshot (default 20000)."),
@@ -144,16 +163,28 @@ int main(int argc, char *argv[])
                                 .arg(only->names().constLast()));
     if (shooting) {
         const QRegularExpressionMatch match =
-            QRegularExpression(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$")).match(parser.value(size));
-        // Larger images crash Qt's painter or take gigabytes (99999x99999 is 37 GB).
+            QRegularExpression(QStringLiteral("^(\\d{1,6})x(\\d{1,6})$")).match(parser.value(size));
+        // Larger images crash Qt's painter or take gigabytes (99999x99999 is 37 GB); below
+        // the window's minimum size the window would not shrink to it.
         constexpr int kMaxSide = 8192;
-        if (!match.hasMatch() || match.captured(1).toInt() < 100 ||
-            match.captured(2).toInt() < 100 || match.captured(1).toInt() > kMaxSide ||
-            match.captured(2).toInt() > kMaxSide)
-            return fail(QStringLiteral("--size must be WxH in pixels, each from 100 to %1, e.g. "
-                                       "1600x1000; not '%2'")
-                            .arg(kMaxSide)
+        const QSize minimum = MainWindow::kMinimumSize;
+        if (!match.hasMatch())
+            return fail(QStringLiteral("--size must be WxH in pixels, e.g. 1600x1000; not '%1'")
                             .arg(parser.value(size)));
+        const int width = match.captured(1).toInt(), height = match.captured(2).toInt();
+        if (width < minimum.width() || height < minimum.height())
+            return fail(QStringLiteral("--size %1 is below the window's minimum %2x%3")
+                            .arg(parser.value(size))
+                            .arg(minimum.width())
+                            .arg(minimum.height()));
+        if (width > kMaxSide || height > kMaxSide)
+            return fail(QStringLiteral("--size %1 is above the maximum %2x%2")
+                            .arg(parser.value(size))
+                            .arg(kMaxSide));
+        if (ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
+            return fail(QStringLiteral("--screenshot %1: the format comes from the suffix, one of "
+                                       ".png, .jpg, .jpeg or .svg")
+                            .arg(parser.value(screenshot)));
         bool ok = false;
         const qlonglong count = parser.value(iterations).toLongLong(&ok);
         // The range of gaitlab-cli learn (about 40 minutes at 250 ns a step).
@@ -166,7 +197,8 @@ int main(int argc, char *argv[])
         if (const QString refusal = AtomicFile::checkTarget(parser.value(screenshot));
             !refusal.isEmpty())
             return fail(refusal);
-        window.resize(match.captured(1).toInt(), match.captured(2).toInt());
+        window.arrangeForSize(QSize(width, height));
+        window.resize(width, height);
         window.show();
         QApplication::processEvents();
         for (qlonglong done = 0; done < count;) {
@@ -176,12 +208,12 @@ int main(int argc, char *argv[])
             if (count >= 10'000'000)
                 std::fprintf(stderr, "progress: %lld/%lld iterations\n", done, count);
         }
-        window.resize(match.captured(1).toInt(), match.captured(2).toInt());
+        window.resize(width, height);
         QApplication::processEvents();
         window.refreshViews();
         QApplication::processEvents();
         QString error;
-        if (!ViewExporter::savePng(&window, parser.value(screenshot), 1.0, &error))
+        if (!ViewExporter::saveImage(&window, parser.value(screenshot), 1.0, &error))
             return fail(error);
         if (const auto &divergence = window.simulation()->divergence())
             std::fprintf(stderr, "gaitlab: %s\n",

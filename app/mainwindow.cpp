@@ -3,22 +3,31 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTextBrowser>
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <functional>
 
 #include "atomicfile.h"
 #include "autosave.h"
@@ -33,8 +42,8 @@
 #include "pulsechart.h"
 #include "pulsepeakchart.h"
 #include "simulation.h"
-#include "statecsv.h"
 #include "sweeppanel.h"
+#include "tracecsv.h"
 #include "viewexporter.h"
 
 using namespace gaitlab;
@@ -52,29 +61,66 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     buildDocks();
     buildMenus();
 
+    // Messages left, elided to the room they have (the whole text in the tooltip); the run's
+    // status right. Both plain text: names and file contents are never read as markup.
+    m_messageLabel = new QLabel(this);
+    m_messageLabel->setObjectName(QStringLiteral("statusMessage"));
+    m_messageLabel->setTextFormat(Qt::PlainText);
+    m_messageLabel->setMinimumWidth(40);
+    m_messageLabel->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    statusBar()->addWidget(m_messageLabel, 1);
+    m_messageTimer.setSingleShot(true);
+    connect(&m_messageTimer, &QTimer::timeout, this, &MainWindow::clearStatus);
     m_statusLabel = new QLabel(this);
+    m_statusLabel->setObjectName(QStringLiteral("runStatus"));
+    m_statusLabel->setTextFormat(Qt::PlainText);
     statusBar()->addPermanentWidget(m_statusLabel);
-    connect(m_simulation, &Simulation::stateAdvanced, this, &MainWindow::updateStatus);
+    connect(m_simulation, &Simulation::stateAdvanced, this, [this] {
+        m_modified = true;
+        if (!m_statusClock.isValid() || m_statusClock.elapsed() >= 100)
+            updateStatus();
+    });
     connect(m_simulation, &Simulation::runningChanged, this, &MainWindow::updateStatus);
+    connect(m_simulation, &Simulation::speedChanged, this, &MainWindow::updateStatus);
+    connect(m_simulation, &Simulation::configurationChanged, this, [this] {
+        m_modified = true;
+        updateStatus();
+    });
     connect(m_simulation, &Simulation::diverged, this, [this](const QString &message) {
         m_banner->showMessage(tr("<b>The run diverged.</b> %1").arg(message.toHtmlEscaped()),
                               tr("Reset"));
-        statusBar()->showMessage(message);
+        showStatus(message);
     });
+    connect(m_simulation, &Simulation::runRefused, this, [this](const QString &reason) {
+        m_banner->showMessage(tr("<b>Not resumed.</b> %1").arg(reason.toHtmlEscaped()),
+                              tr("Reset"));
+        showStatus(reason, 10000);
+    });
+    // A reset, a new method or a resumed run makes every older message stale.
     connect(m_simulation, &Simulation::wasReset, this, [this] {
         if (!m_simulation->divergence())
             m_banner->hide();
+        clearStatus();
     });
+    connect(m_simulation, &Simulation::methodChanged, this, &MainWindow::clearStatus);
     connect(m_banner, &MessageBanner::actionTriggered, this, [this] {
         if (m_simulation->divergence())
             m_simulation->reset();
         m_banner->hide();
     });
-    connect(m_panel, &ParameterPanel::refused, this, [this](const QString &message) {
-        statusBar()->showMessage(tr("Refused: %1").arg(message), 8000);
-    });
-    resize(1500, 940);
+    // Refused input is reported in one place, the parameter panel (it names the range).
+    setMinimumSize(kMinimumSize);
+    // The first window fits the screen it opens on (QT_SCALE_FACTOR=2 on a 2880x1800 screen
+    // leaves 1440x900 logical pixels); restorePersistentState() may replace it.
+    QSize first(1500, 940);
+    if (const QScreen *screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen())
+        first = first.boundedTo(screen->availableGeometry().size() * 0.92)
+                    .expandedTo(kMinimumSize)
+                    .boundedTo(screen->availableGeometry().size());
+    resize(first);
+    arrangeForSize(first);
     updateStatus();
+    m_modified = false;
 }
 
 MainWindow::~MainWindow() = default;
@@ -181,8 +227,8 @@ void MainWindow::buildDocks()
     auto *scroll = new QScrollArea;
     scroll->setWidget(m_panel);
     scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(m_panel->sizeHint().width() + 20);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    scroll->setMinimumWidth(160);
     m_panelDock = new QDockWidget(tr("Parameters"), this);
     m_panelDock->setObjectName(QStringLiteral("parametersDock"));
     m_panelDock->setWidget(scroll);
@@ -193,8 +239,8 @@ void MainWindow::buildDocks()
     auto *metricsScroll = new QScrollArea;
     metricsScroll->setWidget(m_metrics);
     metricsScroll->setWidgetResizable(true);
-    metricsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    metricsScroll->setMinimumWidth(m_metrics->sizeHint().width() + 16);
+    metricsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    metricsScroll->setMinimumWidth(160);
     m_metricsDock = new QDockWidget(tr("Metrics"), this);
     m_metricsDock->setObjectName(QStringLiteral("metricsDock"));
     m_metricsDock->setWidget(metricsScroll);
@@ -220,7 +266,22 @@ void MainWindow::buildMenus()
             title = session->name;
         presets->addAction(title, this, [this, path] { loadPreset(path); });
     }
+    // The user's own presets (File › Save as preset…), from the application data folder.
+    const QDir userPresets(userPresetFolder());
+    const QStringList own =
+        userPresets.entryList({QStringLiteral("*.gaitlab")}, QDir::Files, QDir::Name);
+    if (!own.isEmpty())
+        presets->addSeparator();
+    for (const QString &name : own) {
+        const QString path = userPresets.filePath(name);
+        presets->addAction(QFileInfo(name).completeBaseName(), this,
+                           [this, path] { loadPreset(path); });
+    }
     presets->setEnabled(!presets->isEmpty());
+    m_presetMenu = presets;
+    file->addAction(tr("Save as p&reset…"), this, &MainWindow::savePresetInteractively);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    updateRecentMenu();
     file->addSeparator();
     QMenu *exportMenu = file->addMenu(tr("&Export"));
     const struct
@@ -237,7 +298,9 @@ void MainWindow::buildMenus()
                              tr("Δφ sweep"));
     exportMenu->addSeparator();
     exportMenu->addAction(tr("Whole window as PNG…"), this, &MainWindow::exportWindowInteractively);
-    exportMenu->addAction(tr("Traces as CSV…"), this, &MainWindow::exportTracesInteractively);
+    exportMenu->addAction(
+        tr("Trace as CSV (the last %1 iterations)…").arg(Simulation::kTraceCapacity), this,
+        &MainWindow::exportTracesInteractively);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -256,7 +319,7 @@ void MainWindow::buildMenus()
     step100->setShortcut(Qt::SHIFT | Qt::Key_Period);
     connect(step100, &QAction::triggered, this, [this] {
         m_simulation->pause();
-        const double period = m_simulation->learner().cpgPeriod();
+        const double period = m_simulation->cpgPeriod();
         m_simulation->step(period > 0.0 ? std::int64_t(period / m_simulation->settings().dt + 0.5)
                                         : 222);
     });
@@ -266,9 +329,21 @@ void MainWindow::buildMenus()
     run->addAction(tr("Perturb &CPG"), QKeySequence(Qt::CTRL | Qt::Key_K), this,
                    [this] { m_simulation->perturbCpg(); });
     run->addSeparator();
-    for (double speed : {1.0, 10.0, 100.0, 1000.0})
-        run->addAction(tr("Speed %1×").arg(speed), this,
-                       [this, speed] { m_simulation->setSpeed(speed); });
+    // Every decade of the speed range, on Ctrl+1 … Ctrl+6; Ctrl++ and Ctrl+- step by 10×.
+    QMenu *speeds = run->addMenu(tr("S&peed"));
+    int key = Qt::Key_1;
+    for (double speed : {0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}) {
+        QAction *action = speeds->addAction(tr("%1").arg(Simulation::formatSpeed(speed)), this,
+                                            [this, speed] { m_simulation->setSpeed(speed); });
+        action->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(key++)));
+        action->setData(speed);
+    }
+    speeds->addSeparator();
+    speeds->addAction(tr("Faster (×10)"), QKeySequence(Qt::CTRL | Qt::Key_Plus), this,
+                      [this] { m_simulation->setSpeed(m_simulation->speed() * 10.0); });
+    speeds->addAction(tr("Slower (÷10)"), QKeySequence(Qt::CTRL | Qt::Key_Minus), this,
+                      [this] { m_simulation->setSpeed(m_simulation->speed() / 10.0); });
+    m_speedMenu = speeds;
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     view->addAction(m_panelDock->toggleViewAction());
@@ -280,28 +355,29 @@ void MainWindow::buildMenus()
             [this, p] { m_limitCycle->setProjection(LimitCycleView::Projection(p)); });
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About GaitLab"), this, [this] {
-        QMessageBox::about(this, tr("About GaitLab"),
-                           tr("<h3>GaitLab</h3><p>Self-organizing gait generation for hexapods: "
-                              "a Matsuoka CPG with the special-norm (SNM) and phase-learning "
-                              "(PLM) learners, and a Box2D hexapod walking with the learned "
-                              "pulses.</p><p>1× real time is %1 iterations per second.</p>")
-                               .arg(Simulation::kIterationsPerSecond));
-    });
+    help->addAction(tr("GaitLab &manual"), QKeySequence::HelpContents, this,
+                    [this] { showHelpText(tr("GaitLab manual"), manualHtml()); });
+    help->addAction(tr("&Keyboard shortcuts"), this,
+                    [this] { showHelpText(tr("Keyboard shortcuts"), shortcutsHtml()); });
+    help->addSeparator();
+    help->addAction(tr("&About GaitLab"), this,
+                    [this] { QMessageBox::about(this, tr("About GaitLab"), aboutHtml()); });
 }
 
 void MainWindow::updateStatus()
 {
     const LearnerState &s = m_simulation->state();
     m_statusLabel->setText(
-        tr("%1 · %2 · Δφ %3 · iteration %4 · t %5 · %6")
+        tr("%1 · %2 · Δφ %3 · iteration %4 · t %5 s · %6")
             .arg(QString::fromLatin1(methodName(m_simulation->method())).toUpper())
             .arg(m_sessionName.isEmpty() ? tr("seed %1").arg(m_simulation->seed()) : m_sessionName)
             .arg(m_simulation->dphi(), 0, 'f', 4)
             .arg(s.iteration)
             .arg(s.time, 0, 'f', 2)
-            .arg(m_simulation->isRunning() ? tr("running %1×").arg(m_simulation->speed())
-                                           : tr("paused")));
+            .arg(m_simulation->isRunning()
+                     ? tr("running %1").arg(Simulation::formatSpeed(m_simulation->speed()))
+                     : tr("paused (%1)").arg(Simulation::formatSpeed(m_simulation->speed()))));
+    m_statusClock.start();
 }
 
 void MainWindow::refreshViews()
@@ -317,10 +393,51 @@ void MainWindow::refreshViews()
     updateStatus();
 }
 
+void MainWindow::showStatus(const QString &message, int timeoutMs)
+{
+    m_statusText = message;
+    m_messageLabel->setToolTip(message);
+    m_messageLabel->setText(m_messageLabel->fontMetrics().elidedText(
+        message, Qt::ElideRight, std::max(40, m_messageLabel->width())));
+    if (timeoutMs > 0)
+        m_messageTimer.start(timeoutMs);
+    else
+        m_messageTimer.stop();
+}
+
+void MainWindow::clearStatus()
+{
+    m_messageTimer.stop();
+    m_statusText.clear();
+    m_messageLabel->clear();
+    m_messageLabel->setToolTip(QString());
+}
+
+void MainWindow::arrangeForSize(const QSize &size)
+{
+    // Below 1400 pixels the metrics share the left dock with the parameters (as tabs), so
+    // that the views keep the width; above, each panel has its side.
+    const bool narrow = size.width() < 1400;
+    if (narrow) {
+        if (dockWidgetArea(m_metricsDock) != Qt::LeftDockWidgetArea ||
+            tabifiedDockWidgets(m_panelDock).isEmpty()) {
+            addDockWidget(Qt::LeftDockWidgetArea, m_metricsDock);
+            tabifyDockWidget(m_panelDock, m_metricsDock);
+            m_panelDock->raise();
+        }
+    } else if (!tabifiedDockWidgets(m_panelDock).isEmpty()) {
+        addDockWidget(Qt::RightDockWidgetArea, m_metricsDock);
+    }
+    const int side = std::clamp(int(size.width() * 0.22), 200, 320);
+    resizeDocks({m_panelDock}, {side}, Qt::Horizontal);
+    if (!narrow)
+        resizeDocks({m_metricsDock}, {side}, Qt::Horizontal);
+}
+
 void MainWindow::showProblem(const QString &message)
 {
     m_banner->showMessage(message.toHtmlEscaped(), QString());
-    statusBar()->showMessage(message, 10000);
+    showStatus(message, 10000);
 }
 
 Session MainWindow::currentSession() const
@@ -346,7 +463,9 @@ bool MainWindow::applySession(const Session &session, QString *error)
     }
     m_sessionName = session.name;
     m_banner->hide();
+    clearStatus();
     refreshViews();
+    m_modified = false;
     return true;
 }
 
@@ -354,8 +473,11 @@ bool MainWindow::openSession(const QString &path, QString *error)
 {
     QString problem;
     const auto session = SessionFile::load(path, &problem);
-    if (session && applySession(*session, &problem))
+    if (session && applySession(*session, &problem)) {
+        if (!path.startsWith(QLatin1Char(':')))
+            addRecentFile(path);
         return true;
+    }
     const QString message = tr("%1 was not loaded: %2. The current state is kept.")
                                 .arg(QFileInfo(path).fileName(), problem);
     showProblem(message);
@@ -368,7 +490,9 @@ bool MainWindow::saveSession(const QString &path, QString *error)
 {
     QString problem;
     if (SessionFile::save(path, currentSession(), &problem)) {
-        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+        showStatus(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+        m_modified = false;
+        addRecentFile(path);
         return true;
     }
     const QString message = tr("The session was not saved: %1").arg(problem);
@@ -381,12 +505,13 @@ bool MainWindow::saveSession(const QString &path, QString *error)
 bool MainWindow::exportTraces(const QString &path, QString *error)
 {
     AtomicFile file(path);
-    bool ok =
-        file.open() &&
-        file.write(QByteArray::fromStdString(stateCsvHeader(m_simulation->legs().count())) + '\n');
+    bool ok = file.open() && file.write(QByteArray::fromStdString(TraceCsv::header(
+                                            m_simulation->method(), m_simulation->legs().count())) +
+                                        '\n');
     const auto &trace = m_simulation->trace();
+    const double dt = m_simulation->settings().dt;
     for (std::size_t i = 0; ok && i < trace.size(); ++i)
-        ok = file.write(QByteArray::fromStdString(stateCsvRow(trace.at(i))) + '\n');
+        ok = file.write(QByteArray::fromStdString(TraceCsv::row(trace.at(i), dt)) + '\n');
     if (ok && file.commit())
         return true;
     if (error)
@@ -406,7 +531,7 @@ void MainWindow::openSessionInteractively()
     settings.setValue(QStringLiteral("files/sessions"), QFileInfo(path).absolutePath());
     QString error;
     if (openSession(path, &error))
-        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+        showStatus(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
 }
 
 void MainWindow::saveSessionInteractively()
@@ -436,10 +561,11 @@ void MainWindow::exportTracesInteractively()
     if (!exportTraces(path, &error))
         showProblem(tr("The traces were not exported: %1").arg(error));
     else
-        statusBar()->showMessage(tr("Wrote the last %1 iterations to %2")
-                                     .arg(m_simulation->trace().size())
-                                     .arg(QDir::toNativeSeparators(path)),
-                                 5000);
+        showStatus(tr("Wrote the last %1 iterations (the trace keeps %2) to %3")
+                       .arg(m_simulation->trace().size())
+                       .arg(Simulation::kTraceCapacity)
+                       .arg(QDir::toNativeSeparators(path)),
+                   8000);
 }
 
 void MainWindow::exportWindowInteractively()
@@ -451,7 +577,7 @@ void MainWindow::loadPreset(const QString &resource)
 {
     QString error;
     if (openSession(resource, &error))
-        statusBar()->showMessage(tr("Preset: %1").arg(m_sessionName), 5000);
+        showStatus(tr("Preset: %1").arg(m_sessionName), 5000);
 }
 
 void MainWindow::restorePersistentState()
@@ -499,7 +625,7 @@ void MainWindow::restorePersistentState()
                          session.settings.*info.field, info.min, info.max);
     QString error;
     if (!applySession(session, &error))
-        statusBar()->showMessage(tr("The stored settings were not used: %1").arg(error), 8000);
+        showStatus(tr("The stored settings were not used: %1").arg(error), 8000);
     m_simulation->setSpeed(storedNumber(QStringLiteral("run/speed"), 1.0, Simulation::kMinSpeed,
                                         Simulation::kMaxSpeed));
 }
@@ -530,7 +656,7 @@ Autosave *MainWindow::autosave()
         m_autosave = new Autosave(this);
         m_autosave->setSource([this] { return currentSession(); });
         connect(m_autosave, &Autosave::saveFailed, this,
-                [this](const QString &message) { statusBar()->showMessage(message, 10000); });
+                [this](const QString &message) { showStatus(message, 10000); });
     }
     return m_autosave;
 }
@@ -549,8 +675,7 @@ void MainWindow::offerRecovery()
         QString error;
         const auto session = SessionFile::load(path, &error);
         if (!session) {
-            statusBar()->showMessage(tr("An autosave was found but not usable: %1").arg(error),
-                                     10000);
+            showStatus(tr("An autosave was found but not usable: %1").arg(error), 10000);
             continue;
         }
         const auto answer = QMessageBox::question(
@@ -577,6 +702,24 @@ void MainWindow::offerRecovery()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    // The executable asks before unsaved work is lost (tests and --screenshot do not).
+    if (m_persistent && m_modified) {
+        const auto answer = QMessageBox::question(
+            this, tr("Quit GaitLab"),
+            tr("The session has changes that are not saved. Save them before quitting?"),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel) {
+            event->ignore();
+            return;
+        }
+        if (answer == QMessageBox::Save) {
+            saveSessionInteractively();
+            if (m_modified) {
+                event->ignore();
+                return;
+            }
+        }
+    }
     m_simulation->pause();
     m_sweep->cancel();
     if (m_persistent)
@@ -584,4 +727,197 @@ void MainWindow::closeEvent(QCloseEvent *event)
     if (m_autosave)
         m_autosave->markCleanExit();
     event->accept();
+}
+
+QString MainWindow::userPresetFolder()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("presets"));
+}
+
+bool MainWindow::savePreset(const QString &name, QString *error)
+{
+    const QString clean = QString(name).trimmed();
+    static const QRegularExpression allowed(QStringLiteral("^[\\w .()+-]{1,60}$"));
+    if (!allowed.match(clean).hasMatch()) {
+        if (error)
+            *error = tr("a preset name is 1 to 60 letters, digits, spaces or . ( ) + - _");
+        return false;
+    }
+    if (!QDir().mkpath(userPresetFolder())) {
+        if (error)
+            *error = tr("cannot create %1").arg(userPresetFolder());
+        return false;
+    }
+    Session session = currentSession();
+    session.name = clean;
+    session.state.reset(); // a preset is a set-up, not a run
+    const QString path = QDir(userPresetFolder()).filePath(clean + QStringLiteral(".gaitlab"));
+    QString problem;
+    if (!SessionFile::save(path, session, &problem)) {
+        if (error)
+            *error = problem;
+        return false;
+    }
+    if (m_presetMenu) {
+        const auto actions = m_presetMenu->actions();
+        bool listed = false;
+        for (QAction *action : actions)
+            listed = listed || action->text() == clean;
+        if (!listed)
+            m_presetMenu->addAction(clean, this, [this, path] { loadPreset(path); });
+        m_presetMenu->setEnabled(true);
+    }
+    return true;
+}
+
+void MainWindow::savePresetInteractively()
+{
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, tr("Save as preset"), tr("Name of the preset (method, Δφ, seed and settings):"),
+        QLineEdit::Normal, m_sessionName, &ok);
+    if (!ok)
+        return;
+    QString error;
+    if (savePreset(name, &error))
+        showStatus(tr("Saved the preset %1").arg(name.trimmed()), 5000);
+    else
+        showProblem(tr("The preset was not saved: %1").arg(error));
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value(QStringLiteral("files/recent")).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    if (!m_persistent)
+        return;
+    QStringList recent = recentFiles();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > 8)
+        recent.removeLast();
+    QSettings().setValue(QStringLiteral("files/recent"), recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    m_recentMenu->clear();
+    const QStringList recent = recentFiles();
+    for (const QString &path : recent) {
+        QAction *action = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            QString error;
+            if (openSession(path, &error))
+                showStatus(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+        });
+        action->setToolTip(QDir::toNativeSeparators(path));
+    }
+    if (!recent.isEmpty()) {
+        m_recentMenu->addSeparator();
+        m_recentMenu->addAction(tr("Clear the list"), this, [this] {
+            QSettings().remove(QStringLiteral("files/recent"));
+            updateRecentMenu();
+        });
+    }
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+QString MainWindow::aboutHtml() const
+{
+    const QString version = QCoreApplication::applicationVersion().isEmpty()
+                                ? QStringLiteral(GAITLAB_WINDOW_VERSION)
+                                : QCoreApplication::applicationVersion();
+    return tr("<h3>GaitLab %1</h3><p>Self-organizing gait generation for multi-legged robots: a "
+              "Matsuoka CPG with the special-norm (SNM) and phase-learning (PLM) learners of "
+              "R. J. Szadkowski's thesis, and a Box2D robot walking with the learned "
+              "pulses.</p><p>1× real time is %2 iterations per second. Qt %3.</p>")
+        .arg(version.toHtmlEscaped())
+        .arg(Simulation::kIterationsPerSecond)
+        .arg(QString::fromLatin1(qVersion()));
+}
+
+QString MainWindow::manualHtml() const
+{
+    return tr("<h3>What the views show</h3>"
+              "<p><b>Limit cycle</b> — the CPG trajectory y(t) projected onto two of (u1, u2, v1, "
+              "v2) "
+              "or its principal plane, the weights w_i (one marker per leg: colour, shape and "
+              "label "
+              "L1…R4) with short trails, w_sig (hollow square) and the state y (thesis Figs. 8, 9, "
+              "20).</p>"
+              "<p><b>Phase circle</b> — PLM: the phases m_i and the Table 5 targets (hollow rings) "
+              "aligned to leg 4, the estimated phase φ̂; SNM: the measured leg phases (Figs. 21, "
+              "25).</p>"
+              "<p><b>Pulses</b> — the output pulses p_i(t), the training signal ŝ(t) and the phase "
+              "p(t) (Figs. 15, 22, 24). <b>Phase speed</b> — a(t) against −1/T (Fig. 23). "
+              "<b>Pulse peaks</b> — each leg's highest pulse per cycle (Figs. 26, 27).</p>"
+              "<p><b>Robot</b> — the Box2D body from above: stance feet filled, swing feet hollow, "
+              "the "
+              "support polygon, the centre of mass and its trail, a scale bar. <b>Gait diagram</b> "
+              "— "
+              "swing bars per leg over the last cycles (Fig. 3).</p>"
+              "<p><b>Δφ sweep</b> — success, mirrored rate and convergence against Δφ over many "
+              "seeds "
+              "(Fig. 28), with the named gaits marked.</p>"
+              "<h3>Time and speed</h3><p>t = iteration · dt in seconds: one CPG time unit is one "
+              "second of robot time. 1× runs %1 iterations per second; the robot stands above "
+              "%2.</p>"
+              "<h3>Charts</h3><p>Wheel: zoom around the cursor; drag: pan; double-click: back to "
+              "following the data. Right-click: export PNG or SVG. File › Record animation… "
+              "records "
+              "any view as a GIF (or MP4 with ffmpeg).</p>"
+              "<h3>Input</h3><p>A value outside its range is refused at the top of the Parameters "
+              "panel, with the range; the learner keeps its state. If a run diverges it pauses on "
+              "the "
+              "last finite state; change the named setting and press Play to resume from "
+              "there.</p>")
+        .arg(Simulation::kIterationsPerSecond)
+        .arg(Simulation::formatSpeed(Simulation::kMaxWalkingSpeed));
+}
+
+QString MainWindow::shortcutsHtml() const
+{
+    QString rows;
+    std::function<void(const QList<QAction *> &, const QString &)> collect =
+        [&](const QList<QAction *> &actions, const QString &path) {
+            for (QAction *action : actions) {
+                const QString text = QString(action->text()).remove(QLatin1Char('&'));
+                if (action->menu())
+                    collect(action->menu()->actions(), path + text + QStringLiteral(" › "));
+                else if (!action->shortcut().isEmpty())
+                    rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                                .arg(action->shortcut()
+                                         .toString(QKeySequence::NativeText)
+                                         .toHtmlEscaped(),
+                                     (path + text).toHtmlEscaped());
+            }
+        };
+    collect(menuBar()->actions(), QString());
+    return tr("<table cellspacing=6>%1</table><p>In a chart: wheel zooms, drag pans, "
+              "double-click resets.</p>")
+        .arg(rows);
+}
+
+void MainWindow::showHelpText(const QString &title, const QString &html)
+{
+    auto *dialog = new QDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(title);
+    auto *layout = new QVBoxLayout(dialog);
+    auto *text = new QTextBrowser(dialog);
+    text->setObjectName(QStringLiteral("helpText"));
+    text->setHtml(html);
+    layout->addWidget(text);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+    layout->addWidget(buttons);
+    dialog->resize(560, 520);
+    dialog->show();
 }

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QTimer>
 
 #include "sessionfile.h"
 
@@ -17,6 +19,7 @@ class PulseChart;
 class PulsePeakChart;
 class QDockWidget;
 class QLabel;
+class QMenu;
 class QSplitter;
 class QTabWidget;
 class Simulation;
@@ -30,6 +33,9 @@ class MainWindow : public QMainWindow
     Q_OBJECT
 
 public:
+    // The smallest window (and --size) the views are laid out for.
+    static constexpr QSize kMinimumSize{640, 480};
+
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
 
@@ -52,6 +58,25 @@ public:
     bool openSession(const QString &path, QString *error = nullptr);
     bool saveSession(const QString &path, QString *error = nullptr);
     bool exportTraces(const QString &path, QString *error = nullptr);
+
+    // Docks for a window of this size: below 1400 pixels wide the metrics tab with the
+    // parameters on the left, so that the views keep their width.
+    void arrangeForSize(const QSize &size);
+    // The transient status message (plain text, elided; empty when none).
+    QString statusMessage() const { return m_statusText; }
+    void showStatus(const QString &message, int timeoutMs = 0);
+    void clearStatus();
+    // Learner state or settings changed since the last save or open.
+    bool hasUnsavedChanges() const { return m_modified; }
+    QMenu *speedMenu() const { return m_speedMenu; }
+    void addRecentFile(const QString &path);
+    QStringList recentFiles() const;
+    // Saves the set-up (not the run) as a preset the Presets menu lists.
+    bool savePreset(const QString &name, QString *error = nullptr);
+    static QString userPresetFolder();
+    QString aboutHtml() const;
+    QString manualHtml() const;
+    QString shortcutsHtml() const;
 
     // Pulls every view up to date now (the screenshot mode; normally the frame timer does).
     void refreshViews();
@@ -79,6 +104,9 @@ private:
     void exportTracesInteractively();
     void exportWindowInteractively();
     void loadPreset(const QString &resource);
+    void savePresetInteractively();
+    void updateRecentMenu();
+    void showHelpText(const QString &title, const QString &html);
 
     Simulation *m_simulation = nullptr;
     LimitCycleView *m_limitCycle = nullptr;
@@ -101,6 +129,14 @@ private:
     QDockWidget *m_panelDock = nullptr;
     QDockWidget *m_metricsDock = nullptr;
     QLabel *m_statusLabel = nullptr;
+    QLabel *m_messageLabel = nullptr;
+    QTimer m_messageTimer;
+    QElapsedTimer m_statusClock;
+    QString m_statusText;
+    QMenu *m_speedMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_presetMenu = nullptr;
+    bool m_modified = false;
     Autosave *m_autosave = nullptr;
     QString m_sessionName;
     bool m_persistent = false;

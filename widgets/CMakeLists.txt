@@ -2,6 +2,7 @@
 add_library(gaitlab_widgets STATIC
     autosave.cpp autosave.h
     chartstyle.h
+    chartview.cpp chartview.h
     decimatedhistory.h
     gaitdiagram.cpp gaitdiagram.h
     hexapodview.cpp hexapodview.h
@@ -18,6 +19,7 @@ add_library(gaitlab_widgets STATIC
     sessionfile.cpp sessionfile.h
     simulation.cpp simulation.h
     sweeppanel.cpp sweeppanel.h
+    tracecsv.cpp tracecsv.h
     viewexporter.cpp viewexporter.h
 )
 target_include_directories(gaitlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -59,6 +59,7 @@ public:
         axis->setTickAnchor(0.0);
         axis->setTickInterval(0.5);
         axis->setLabelFormat(QStringLiteral("%.1f"));
+        axis->setProperty("gaitlabFixedTicks", true);
         return axis;
     }
 

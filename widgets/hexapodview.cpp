@@ -209,24 +209,62 @@ void HexapodView::paintEvent(QPaintEvent *)
                      tr("Hexapod (top view)"));
     painter.setFont(font());
     const double margin = world.stabilityMargin();
-    const QString figures =
-        tr("t %1 s   distance %2 m\nspeed %3 cm/s   margin %4 cm\nunstable %5%   drift %6°")
-            .arg(report.time, 0, 'f', 1)
-            .arg(report.forwardDistance, 0, 'f', 3)
-            .arg(100.0 * report.speed, 0, 'f', 2)
-            .arg(100.0 * margin, 0, 'f', 1)
-            .arg(100.0 * report.unstableFraction, 0, 'f', 1)
-            .arg(report.headingDriftDeg, 0, 'f', 1);
+    // The robot's clock runs while it walks (t = iteration · dt seconds, from the robot's
+    // reset); the speed now is over the last two cycles, the average since the reset.
+    const QStringList items{tr("robot t %1 s").arg(report.time, 0, 'f', 1),
+                            tr("distance %1 m").arg(report.forwardDistance, 0, 'f', 3),
+                            tr("speed %1 cm/s").arg(100.0 * sim.recentWalkingSpeed(), 0, 'f', 2),
+                            tr("average %1 cm/s").arg(100.0 * report.speed, 0, 'f', 2),
+                            tr("margin %1 cm").arg(100.0 * margin, 0, 'f', 1),
+                            tr("unstable %1%").arg(100.0 * report.unstableFraction, 0, 'f', 1),
+                            tr("drift %1°").arg(report.headingDriftDeg, 0, 'f', 1)};
+    const QFontMetrics metrics = painter.fontMetrics();
+    // Two figures a line when they fit, else one: nothing is clipped in a narrow view.
+    const auto pairWidth = [&](int i) {
+        return metrics.horizontalAdvance(items[i] + QStringLiteral("   ") +
+                                         (i + 1 < items.size() ? items[i + 1] : QString()));
+    };
+    bool pairs = true;
+    for (int i = 0; i < items.size(); i += 2)
+        pairs = pairs && pairWidth(i) <= width() - 12;
+    QStringList rows;
+    for (int i = 0; i < items.size(); i += pairs ? 2 : 1)
+        rows << (pairs && i + 1 < items.size() ? items[i] + QStringLiteral("   ") + items[i + 1]
+                                               : items[i]);
     painter.setPen(margin < 0.0 ? QColor(0xb0, 0x20, 0x20) : QColor(0x44, 0x44, 0x44));
-    const double lines = 3.0 * painter.fontMetrics().lineSpacing() + 4.0;
+    const double lines = rows.size() * metrics.lineSpacing() + 4.0;
     painter.drawText(QRectF(6, height() - lines, width() - 12, lines - 2),
-                     Qt::AlignLeft | Qt::AlignBottom, figures);
+                     Qt::AlignLeft | Qt::AlignBottom, rows.join(QLatin1Char('\n')));
+
+    // A scale bar of a round length, about a fifth of the view, top right under the title.
+    const double metres = scaleBarMetres(0.2 * width() / s);
+    const double barPixels = metres * s;
+    const QPointF right(width() - 10.0, 34.0);
+    painter.setPen(QPen(QColor(0x33, 0x33, 0x33), 2.0));
+    painter.drawLine(right - QPointF(barPixels, 0), right);
+    painter.drawLine(right - QPointF(barPixels, 4), right - QPointF(barPixels, -4));
+    painter.drawLine(right - QPointF(0, 4), right + QPointF(0, 4));
+    painter.drawText(QRectF(right.x() - barPixels - 40, right.y() + 4, barPixels + 40, 16),
+                     Qt::AlignRight | Qt::AlignTop,
+                     metres >= 1.0 ? tr("%1 m").arg(metres) : tr("%1 cm").arg(metres * 100.0));
     if (!sim.walksNow()) {
         painter.setPen(QColor(0x99, 0x99, 0x99));
         painter.drawText(
-            QRectF(0, 20, width() - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
+            QRectF(0, 54, width() - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
             sim.isWalking()
-                ? tr("standing: walking is off above %1×").arg(Simulation::kMaxWalkingSpeed)
+                ? tr("standing above %1").arg(Simulation::formatSpeed(Simulation::kMaxWalkingSpeed))
                 : tr("walking off"));
     }
+}
+
+double HexapodView::scaleBarMetres(double about)
+{
+    if (!(about > 0.0) || !std::isfinite(about))
+        return 0.1;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(about)));
+    double best = magnitude;
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * magnitude <= about)
+            best = m * magnitude;
+    return best;
 }

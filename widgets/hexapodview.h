@@ -23,6 +23,8 @@ public:
 
     // Pixels per metre and the world point at the centre of the view (the trunk).
     double scale() const;
+    // The scale bar's length: the largest 1, 2 or 5 × 10^k metres not above about.
+    static double scaleBarMetres(double about);
     gaitlab::Point2 cameraCentre() const;
     double cameraHeading() const; // the trunk's heading: the view turns with the robot
     // Where a world point (metres) is drawn in this widget.

@@ -20,6 +20,7 @@ using namespace gaitlab;
 namespace {
 
 constexpr int kMaxTrajectoryPoints = 1500;
+constexpr double kPlausibleState = 50.0;
 constexpr int kTrailSamples = 40; // x Simulation::kTrailEvery iterations
 constexpr std::array<std::array<int, 2>, 6> kPairs{
     {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
@@ -37,7 +38,7 @@ double niceCeil(double x, double step)
 } // namespace
 
 LimitCycleView::LimitCycleView(QWidget *parent)
-    : QChartView(ChartStyle::makeChart(tr("Limit cycle")), parent)
+    : ChartView(ChartStyle::makeChart(tr("Limit cycle")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -56,10 +57,17 @@ LimitCycleView::LimitCycleView(QWidget *parent)
     }
     for (int leg = 0; leg < kMaxLegs; ++leg) {
         auto *weight = new QScatterSeries;
-        weight->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+        weight->setMarkerShape(LegPalette::markerShape(leg));
         weight->setMarkerSize(13.0);
         weight->setColor(LegPalette::color(leg));
-        weight->setBorderColor(Qt::white);
+        weight->setBorderColor(leg == 6 ? QColor(0x60, 0x60, 0x60) : QColor(Qt::white));
+        // The leg's label beside its marker: colour alone never tells legs apart.
+        weight->setPointLabelsVisible(true);
+        weight->setPointLabelsClipping(false);
+        weight->setPointLabelsColor(QColor(0x30, 0x30, 0x30));
+        QFont labelFont = weight->pointLabelsFont();
+        labelFont.setPointSizeF(labelFont.pointSizeF() * 0.8);
+        weight->setPointLabelsFont(labelFont);
         chart->addSeries(weight);
         m_weights[leg] = weight;
     }
@@ -186,13 +194,18 @@ void LimitCycleView::refresh()
     ChartStyle::showLegs(m_weights, legs, [&legs](int leg) {
         return QStringLiteral("w%1 %2").arg(leg + 1).arg(LegPalette::shortLabel(legs, leg));
     });
+    for (int leg = 0; leg < legs.count(); ++leg) {
+        const QString format = LegPalette::shortLabel(legs, leg);
+        if (m_weights[leg]->pointLabelsFormat() != format)
+            m_weights[leg]->setPointLabelsFormat(format);
+    }
     const LearnerState &state = sim.state();
     if (m_projection == Principal)
         updatePrincipalAxes();
 
     // The last three cycles (or ~700 iterations before the period is known), decimated.
     const auto &trace = sim.trace();
-    const double period = sim.learner().cpgPeriod();
+    const double period = sim.cpgPeriod();
     const double dt = sim.settings().dt;
     std::size_t wanted = period > 0.0 ? std::size_t(3.0 * period / dt) + 2 : 700;
     wanted = std::min(wanted, trace.size());
@@ -200,7 +213,11 @@ void LimitCycleView::refresh()
     QList<QPointF> line;
     line.reserve(int(wanted / stride) + 2);
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+    // A diverging run grows for a while before it is non-finite: the axes keep to the
+    // values a Matsuoka state can have (|y| is a few units on the cycle).
     const auto extend = [&](QPointF p) {
+        if (!plausible(p.x(), kPlausibleState) || !plausible(p.y(), kPlausibleState))
+            return;
         minX = std::min(minX, p.x());
         maxX = std::max(maxX, p.x());
         minY = std::min(minY, p.y());
@@ -241,13 +258,15 @@ void LimitCycleView::refresh()
         extend(sig);
     }
 
+    if (minX > maxX || minY > maxY) {
+        minX = minY = -1.0;
+        maxX = maxY = 1.0;
+    }
     // Axes on a 0.05 grid with some room, so small motions do not rescale the chart.
     const double spanX = std::max(maxX - minX, 0.1), spanY = std::max(maxY - minY, 0.1);
     const double step = std::max(spanX, spanY) > 2.0 ? 0.5 : 0.05;
     m_axisX->setRange(niceFloor(minX - 0.08 * spanX, step), niceCeil(maxX + 0.08 * spanX, step));
     m_axisY->setRange(niceFloor(minY - 0.08 * spanY, step), niceCeil(maxY + 0.08 * spanY, step));
-    m_axisX->applyNiceNumbers();
-    m_axisY->applyNiceNumbers();
     if (m_projection == Principal) {
         m_axisX->setTitleText(tr("PC1"));
         m_axisY->setTitleText(tr("PC2"));
@@ -258,17 +277,18 @@ void LimitCycleView::refresh()
     chart()->setTitle(m_projection == Principal
                           ? tr("Limit cycle, principal plane")
                           : tr("Limit cycle (%1)").arg(projectionName(m_projection)));
+    finishRefresh();
 }
 
 void LimitCycleView::showEvent(QShowEvent *event)
 {
-    QChartView::showEvent(event);
+    ChartView::showEvent(event);
     refresh();
 }
 
 void LimitCycleView::resizeEvent(QResizeEvent *event)
 {
-    QChartView::resizeEvent(event);
+    ChartView::resizeEvent(event);
     placeSelector();
 }
 

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include <QChartView>
+#include "chartview.h"
 #include <QPointer>
 
 #include "learnerstate.h"
@@ -17,7 +17,7 @@ class Simulation;
 // line, the six w_i in leg colours with short trails, w_sig (PLM) and the current state y.
 // The projection is any pair of (u1, u2, v1, v2) or the plane of the two largest principal
 // components of the recent trajectory.
-class LimitCycleView : public QChartView
+class LimitCycleView : public ChartView
 {
     Q_OBJECT
 
@@ -51,7 +51,7 @@ public:
     QScatterSeries *weightSeries(int leg) const { return m_weights[leg]; }
 
     // Pulls the simulation's histories into the series (one replace() each).
-    void refresh();
+    void refresh() override;
 
 signals:
     void projectionChanged(LimitCycleView::Projection projection);

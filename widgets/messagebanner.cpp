@@ -15,6 +15,8 @@ MessageBanner::MessageBanner(QWidget *parent) : QFrame(parent)
     layout->setContentsMargins(10, 6, 6, 6);
     m_label = new QLabel(this);
     m_label->setWordWrap(true);
+    // Callers pass escaped HTML: the text is always read as rich text, never guessed.
+    m_label->setTextFormat(Qt::RichText);
     m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_label, 1);
     m_action = new QPushButton(this);

@@ -33,8 +33,9 @@ MetricsPanel::MetricsPanel(QWidget *parent) : QWidget(parent)
     form->setContentsMargins(0, 0, 0, 0);
     form->setLabelAlignment(Qt::AlignRight);
     layout->addWidget(m_form);
-    addRow(tr("Iteration"), tr("Iterations since the reset; t = iteration · dt"));
-    addRow(tr("Time t"), QString());
+    addRow(tr("Iteration"), tr("Iterations since the reset"));
+    addRow(tr("Time t"), tr("t = iteration · dt in seconds: one CPG time unit is one second of "
+                            "robot time (SPEC §8); every time axis uses it"));
     addRow(tr("Speed"), tr("Achieved speed against the chosen one (1× = 100 iterations/s)"));
     addRow(tr("CPG period T"), tr("Measured from upward crossings of u1 − u2"));
     addRow(tr("Learned period"), tr("PLM: −1/a once phase learning started; SNM: the CPG's"));
@@ -43,7 +44,10 @@ MetricsPanel::MetricsPanel(QWidget *parent) : QWidget(parent)
            tr("Max over legs of |g(phase − target)|, forward / mirrored (SPEC §7)"));
     addRow(tr("Gait"), tr("correct: forward error < 0.35 rad; mirrored: only the reversed order"));
     addRow(tr("Min amplitude"), tr("Smallest pulse maximum over the legs"));
-    addRow(tr("Walking speed"), tr("Distance of the centre of mass over robot time"));
+    addRow(tr("Walking speed"), tr("Current speed: the centre of mass's displacement over the "
+                                   "last two CPG cycles"));
+    addRow(tr("Average speed"), tr("Distance of the centre of mass over robot time since the "
+                                   "robot was reset"));
     addRow(tr("Distance"), tr("Forward displacement along the initial heading"));
     addRow(tr("Stability margin"), tr("Signed distance of the centre of mass to the support "
                                       "polygon's edge (negative: statically unstable)"));
@@ -121,6 +125,7 @@ void MetricsPanel::setSimulation(Simulation *simulation)
         });
         connect(simulation, &Simulation::configurationChanged, this, &MetricsPanel::refresh);
         connect(simulation, &Simulation::runningChanged, this, &MetricsPanel::refresh);
+        connect(simulation, &Simulation::speedChanged, this, &MetricsPanel::refresh);
     }
     refresh();
 }
@@ -135,7 +140,7 @@ void MetricsPanel::refresh()
     const GaitMeasurement &gait = sim.gait();
     const HexapodWorld &world = sim.world();
     const HexapodReport &report = world.report();
-    const double period = sim.learner().cpgPeriod();
+    const double period = sim.cpgPeriod();
     const bool plm = sim.method() == Method::Plm;
     auto set = [this](int row, const QString &text, const QString &color = QString()) {
         QLabel *label = m_values[row].second;
@@ -143,13 +148,18 @@ void MetricsPanel::refresh()
         label->setStyleSheet(color.isEmpty() ? QString() : QStringLiteral("color: %1;").arg(color));
     };
     set(0, QString::number(s.iteration));
-    set(1, number(s.time, 2));
-    set(2, sim.isRunning() ? tr("%1× of %2×").arg(sim.achievedSpeed(), 0, 'f', 1).arg(sim.speed())
-                           : tr("paused (%1×)").arg(sim.speed()));
+    set(1, tr("%1 s").arg(number(s.time, 2)));
+    // The achieved speed only when it falls short (the frame budget), so 0.1× reads 0.1×.
+    const double achieved = sim.achievedSpeed();
+    set(2, !sim.isRunning() ? tr("paused (%1)").arg(Simulation::formatSpeed(sim.speed()))
+           : achieved < 0.9 * sim.speed()
+               ? tr("%1 (reaching %2)")
+                     .arg(Simulation::formatSpeed(sim.speed()), Simulation::formatSpeed(achieved))
+               : Simulation::formatSpeed(sim.speed()));
     set(3, period > 0.0
                ? tr("%1 (%2 it.)").arg(number(period, 4)).arg(period / sim.settings().dt, 0, 'f', 1)
                : tr("not yet measured"));
-    set(4, number(sim.learner().learnedPeriod(), 4));
+    set(4, sim.learnedPeriod() > 0.0 ? number(sim.learnedPeriod(), 4) : tr("not yet measured"));
     if (!plm)
         set(5, tr("PLM only"));
     else if (!s.started)
@@ -175,15 +185,19 @@ void MetricsPanel::refresh()
         set(7, tr("no oscillation"));
         set(8, tr("–"));
     }
-    set(9, tr("%1 cm/s").arg(number(100.0 * report.speed, 2)));
-    set(10, tr("%1 m").arg(number(report.forwardDistance, 3)));
+    set(9,
+        sim.walksNow() || sim.recentWalkingSpeed() > 0.0
+            ? tr("%1 cm/s").arg(number(100.0 * sim.recentWalkingSpeed(), 2))
+            : tr("standing (above %1)").arg(Simulation::formatSpeed(Simulation::kMaxWalkingSpeed)));
+    set(10, tr("%1 cm/s since reset").arg(number(100.0 * report.speed, 2)));
+    set(11, tr("%1 m").arg(number(report.forwardDistance, 3)));
     const double margin = world.stabilityMargin();
-    set(11,
+    set(12,
         tr("%1 cm (min %2)")
             .arg(number(100.0 * margin, 2), number(100.0 * report.minStabilityMargin, 2)),
         margin < 0.0 ? QStringLiteral("#a02020") : QString());
-    set(12, tr("%1 %").arg(number(100.0 * report.unstableFraction, 1)));
-    set(13, tr("%1°").arg(number(report.headingDriftDeg, 1)));
+    set(13, tr("%1 %").arg(number(100.0 * report.unstableFraction, 1)));
+    set(14, tr("%1°").arg(number(report.headingDriftDeg, 1)));
 
     if (m_shownLegs != sim.legs())
         showLegs(sim.legs());

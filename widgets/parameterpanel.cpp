@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include <QAbstractSpinBox>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -51,15 +52,25 @@ ParameterPanel::ParameterPanel(QWidget *parent) : QWidget(parent)
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
-    layout->addWidget(buildLearnerGroup());
-    layout->addWidget(buildRunGroup());
+    // The one place every refused value is reported (the range named, the value kept), at
+    // the top so that it is in sight wherever the panel is scrolled to.
     m_message = new QLabel(this);
+    m_message->setObjectName(QStringLiteral("refusal"));
     m_message->setWordWrap(true);
-    m_message->setStyleSheet(QStringLiteral("color: #a02020;"));
+    m_message->setTextFormat(Qt::PlainText);
+    m_message->setStyleSheet(QStringLiteral("#refusal { color: #7a1f1f; background: #fdecea; "
+                                            "border: 1px solid #d6a0a0; padding: 3px; }"));
     m_message->hide();
     layout->addWidget(m_message);
+    layout->addWidget(buildLearnerGroup());
+    layout->addWidget(buildRunGroup());
     layout->addWidget(buildParameterGroups());
     layout->addStretch(1);
+    // The boxes take any number, so their size hint would fit "-1000000000.00000000": they
+    // get the width of an ordinary value instead, and the panel can shrink with the window.
+    const int boxWidth = fontMetrics().horizontalAdvance(QStringLiteral("0.00000000")) + 28;
+    for (QAbstractSpinBox *box : findChildren<QAbstractSpinBox *>())
+        box->setMinimumWidth(boxWidth);
 }
 
 QWidget *ParameterPanel::buildLearnerGroup()
@@ -76,7 +87,7 @@ QWidget *ParameterPanel::buildLearnerGroup()
     grid->addWidget(new QLabel(tr("Δφ"), group), 1, 0);
     m_dphiBox = new QDoubleSpinBox(group);
     // Wider than (0, π] on purpose: a typed value outside is refused with the reason.
-    m_dphiBox->setRange(-10.0, 10.0);
+    m_dphiBox->setRange(-1e6, 1e6);
     m_dphiBox->setDecimals(4);
     m_dphiBox->setSingleStep(0.01);
     m_dphiBox->setKeyboardTracking(false);
@@ -210,7 +221,7 @@ QWidget *ParameterPanel::buildRunGroup()
         const double speed = speedForSlider(position);
         if (m_simulation)
             m_simulation->setSpeed(speed);
-        m_speedLabel->setText(QStringLiteral("%1×").arg(speed, 0, 'g', speed < 10 ? 2 : 4));
+        m_speedLabel->setText(Simulation::formatSpeed(speed));
     });
     return group;
 }
@@ -244,9 +255,9 @@ QWidget *ParameterPanel::buildParameterGroups()
         auto *spin = new QDoubleSpinBox(container);
         spin->setObjectName(QString::fromUtf8(info.key));
         spin->setDecimals(decimalsFor(info));
-        // The box accepts any number; the validation of the core decides (and says why).
-        const double span = info.max - info.min;
-        spin->setRange(info.min - span - 1.0, info.max + span + 1.0);
+        // The box accepts any number (a box range would clamp or swallow it silently); the
+        // validation of the core decides and names the range.
+        spin->setRange(-1e9, 1e9);
         spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
         spin->setKeyboardTracking(false);
         spin->setToolTip(tip);
@@ -339,11 +350,12 @@ void ParameterPanel::applyDphi(double dphi)
         return;
     const QString error = m_simulation->setDphi(dphi);
     if (!error.isEmpty()) {
-        showRefusal(error);
+        showRefusal(tr("%1; Δφ stays %2").arg(error).arg(m_simulation->dphi(), 0, 'f', 4),
+                    m_dphiBox);
         syncDphi(m_simulation->dphi());
         return;
     }
-    m_message->hide();
+    clearRefusal();
     syncDphi(m_simulation->dphi());
 }
 
@@ -354,18 +366,34 @@ void ParameterPanel::applyParameter(const std::string &key, double value)
     const ParameterInfo *info = findParameter(key);
     const QString error = m_simulation->setParameter(*info, value);
     if (!error.isEmpty())
-        showRefusal(error);
+        showRefusal(tr("%1; %2 stays %3")
+                        .arg(error, QString::fromUtf8(info->key))
+                        .arg(m_simulation->settings().*info->field),
+                    m_boxes[key]);
     else
-        m_message->hide();
+        clearRefusal();
     const QSignalBlocker blocker(m_boxes[key]);
     m_boxes[key]->setValue(m_simulation->settings().*info->field);
 }
 
-void ParameterPanel::showRefusal(const QString &message)
+void ParameterPanel::showRefusal(const QString &message, QWidget *field)
 {
+    clearRefusal();
     m_message->setText(tr("Refused: %1").arg(message));
     m_message->show();
+    if (field) {
+        field->setStyleSheet(QStringLiteral("border: 2px solid #c03030;"));
+        m_marked = field;
+    }
     emit refused(message);
+}
+
+void ParameterPanel::clearRefusal()
+{
+    m_message->hide();
+    if (m_marked)
+        m_marked->setStyleSheet(QString());
+    m_marked = nullptr;
 }
 
 void ParameterPanel::syncFromSimulation()
@@ -415,5 +443,5 @@ void ParameterPanel::syncSpeed(double speed)
         const QSignalBlocker blocker(m_speed);
         m_speed->setValue(sliderForSpeed(speed));
     }
-    m_speedLabel->setText(QStringLiteral("%1×").arg(speed, 0, 'g', speed < 10 ? 2 : 4));
+    m_speedLabel->setText(Simulation::formatSpeed(speed));
 }

@@ -56,7 +56,8 @@ private:
     QWidget *buildParameterGroups();
     void applyDphi(double dphi);
     void applyParameter(const std::string &key, double value);
-    void showRefusal(const QString &message);
+    void showRefusal(const QString &message, QWidget *field = nullptr);
+    void clearRefusal();
     void syncFromSimulation();
     void syncDphi(double dphi);
     void syncRunning(bool running);
@@ -76,6 +77,7 @@ private:
     QSlider *m_speed = nullptr;
     QLabel *m_speedLabel = nullptr;
     QLabel *m_message = nullptr;
+    QPointer<QWidget> m_marked;
     std::map<std::string, QDoubleSpinBox *> m_boxes;
     std::map<std::string, QGroupBox *> m_groups;
 };

@@ -174,10 +174,20 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
     if (haveDots) {
         for (int leg = 0; leg < count; ++leg) {
             const QPointF at = polar(centre, radius + dotLevel[leg] * spacing, dots[leg]);
-            painter.setPen(QPen(Qt::white, 1.0));
+            painter.setPen(QPen(leg == 6 ? QColor(0x60, 0x60, 0x60) : QColor(Qt::white), 1.0));
             painter.setBrush(LegPalette::color(leg));
             painter.drawEllipse(at, kDotRadius, kDotRadius);
+            // The leg's number inside its dot: colour alone never tells legs apart.
+            QFont small = font();
+            small.setPixelSize(int(kDotRadius * 1.15));
+            small.setBold(true);
+            painter.setFont(small);
+            painter.setPen(LegPalette::textColor(leg));
+            painter.drawText(
+                QRectF(at.x() - kDotRadius, at.y() - kDotRadius, 2 * kDotRadius, 2 * kDotRadius),
+                Qt::AlignCenter, QString::number(leg + 1));
         }
+        painter.setFont(font());
     } else {
         painter.setPen(QColor(0x90, 0x90, 0x90));
         painter.drawText(QRectF(centre.x() - radius, centre.y() - 10, 2 * radius, 20),

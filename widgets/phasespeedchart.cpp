@@ -11,10 +11,16 @@
 
 using namespace gaitlab;
 
+namespace {
+
+constexpr double kPlausibleSpeed = 100.0; // |a| of a working CPG is below 1
+
+} // namespace
+
 const QColor PhaseSpeedChart::kSpeedColor(0x17, 0xbe, 0xcf);
 
 PhaseSpeedChart::PhaseSpeedChart(QWidget *parent)
-    : QChartView(ChartStyle::makeChart(tr("Phase speed a(t) and −1/T")), parent)
+    : ChartView(ChartStyle::makeChart(tr("Phase speed a(t) and −1/T")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -29,7 +35,7 @@ PhaseSpeedChart::PhaseSpeedChart(QWidget *parent)
     m_speed->setPen(ChartStyle::pen(kSpeedColor, 2.0));
     chart->addSeries(m_speed);
 
-    m_axisX = ChartStyle::makeAxis(tr("t"));
+    m_axisX = ChartStyle::makeAxis(tr("t (s)"));
     m_axisY = ChartStyle::makeAxis(tr("a"));
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
@@ -54,6 +60,10 @@ void PhaseSpeedChart::refresh()
     double lo = -0.6, hi = 0.05;
     for (std::size_t i = 0; i < history.size(); ++i) {
         speed.append(QPointF(history.at(i).time, history.at(i).a));
+        // A diverging run grows for a while before it is non-finite: the axes keep to the
+        // values a phase speed can have.
+        if (!plausible(history.at(i).a, kPlausibleSpeed))
+            continue;
         lo = std::min(lo, history.at(i).a);
         hi = std::max(hi, history.at(i).a);
     }
@@ -63,7 +73,7 @@ void PhaseSpeedChart::refresh()
     m_speed->setVisible(plm);
 
     const double end = std::max(state.time, 1.0);
-    const double period = sim.learner().cpgPeriod();
+    const double period = sim.cpgPeriod();
     if (period > 0.0) {
         const double target = -1.0 / period;
         m_target->replace(QList<QPointF>{{0.0, target}, {end, target}});
@@ -74,7 +84,6 @@ void PhaseSpeedChart::refresh()
     m_axisX->setRange(0.0, end);
     const double pad = 0.08 * (hi - lo);
     m_axisY->setRange(std::floor((lo - pad) * 10.0) / 10.0, std::ceil((hi + pad) * 10.0) / 10.0);
-    m_axisY->applyNiceNumbers();
     QString title = tr("Phase speed a(t) and −1/T");
     if (!plm)
         title = tr("−1/T of the CPG (a(t) is PLM only)");
@@ -83,10 +92,11 @@ void PhaseSpeedChart::refresh()
                     .arg(state.a, 0, 'f', 4)
                     .arg(-1.0 / period, 0, 'f', 4);
     chart()->setTitle(title);
+    finishRefresh();
 }
 
 void PhaseSpeedChart::showEvent(QShowEvent *event)
 {
-    QChartView::showEvent(event);
+    ChartView::showEvent(event);
     refresh();
 }

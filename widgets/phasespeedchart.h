@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QChartView>
+#include "chartview.h"
 #include <QPointer>
 
 class QLineSeries;
@@ -9,7 +9,7 @@ class Simulation;
 
 // The PLM's phase speed a(t) over the whole run (decimated history) against the line -1/T of
 // the measured CPG period T, which a converges to (thesis Fig. 22c).
-class PhaseSpeedChart : public QChartView
+class PhaseSpeedChart : public ChartView
 {
     Q_OBJECT
 
@@ -22,7 +22,7 @@ public:
     QLineSeries *speedSeries() const { return m_speed; }
     QLineSeries *targetSeries() const { return m_target; }
 
-    void refresh();
+    void refresh() override;
 
 protected:
     void showEvent(QShowEvent *event) override;

@@ -55,7 +55,7 @@ QList<QPointF> decimate(const RingBuffer<LearnerState> &trace, std::size_t first
 } // namespace
 
 PulseChart::PulseChart(QWidget *parent)
-    : QChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
+    : ChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -75,7 +75,7 @@ PulseChart::PulseChart(QWidget *parent)
     m_phase->setPen(ChartStyle::pen(QColor(0x20, 0x20, 0x20), 1.2, Qt::DashLine));
     chart->addSeries(m_phase);
 
-    m_axisX = ChartStyle::makeAxis(tr("t (iteration/100)"));
+    m_axisX = ChartStyle::makeAxis(tr("t (s) = iteration · dt"));
     m_axisY = ChartStyle::makeUnitAxis(QString());
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
@@ -135,10 +135,11 @@ void PulseChart::refresh()
     m_axisX->setRange(std::max(0.0, from), std::max(m_window, now));
     chart()->setTitle(plm ? tr("Output pulses p_i(t), training signal ŝ(t), phase p(t)")
                           : tr("Output pulses p_i(t)"));
+    finishRefresh();
 }
 
 void PulseChart::showEvent(QShowEvent *event)
 {
-    QChartView::showEvent(event);
+    ChartView::showEvent(event);
     refresh();
 }

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include <QChartView>
+#include "chartview.h"
 #include <QPointer>
 
 #include "leglayout.h"
@@ -13,7 +13,7 @@ class Simulation;
 
 // The six output pulses p_i = exp(-eps_out |y - w_i|^2) over a scrolling time window, with the
 // PLM's training signal s-hat(t) and learned phase course p(t) (thesis Figs. 15, 22b, 24).
-class PulseChart : public QChartView
+class PulseChart : public ChartView
 {
     Q_OBJECT
 
@@ -30,7 +30,7 @@ public:
     QLineSeries *phaseSeries() const { return m_phase; }
     QValueAxis *timeAxis() const { return m_axisX; }
 
-    void refresh();
+    void refresh() override;
 
 protected:
     void showEvent(QShowEvent *event) override;

@@ -12,7 +12,7 @@
 using namespace gaitlab;
 
 PulsePeakChart::PulsePeakChart(QWidget *parent)
-    : QChartView(ChartStyle::makeChart(tr("Pulse peak per cycle")), parent)
+    : ChartView(ChartStyle::makeChart(tr("Pulse peak per cycle")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -22,7 +22,7 @@ PulsePeakChart::PulsePeakChart(QWidget *parent)
         chart->addSeries(series);
         m_peaks[leg] = series;
     }
-    m_axisX = ChartStyle::makeAxis(tr("t"));
+    m_axisX = ChartStyle::makeAxis(tr("t (s)"));
     m_axisY = ChartStyle::makeUnitAxis(tr("peak"));
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
@@ -50,10 +50,11 @@ void PulsePeakChart::refresh()
         m_peaks[leg]->replace(points);
     }
     m_axisX->setRange(0.0, std::max(1.0, m_simulation->state().time));
+    finishRefresh();
 }
 
 void PulsePeakChart::showEvent(QShowEvent *event)
 {
-    QChartView::showEvent(event);
+    ChartView::showEvent(event);
     refresh();
 }

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include <QChartView>
+#include "chartview.h"
 #include <QPointer>
 
 #include "leglayout.h"
@@ -13,7 +13,7 @@ class Simulation;
 
 // The peak of each leg's output pulse per CPG cycle over the whole run (thesis Figs. 26, 27):
 // learning has finished when none of the six lines moves any more.
-class PulsePeakChart : public QChartView
+class PulsePeakChart : public ChartView
 {
     Q_OBJECT
 
@@ -23,7 +23,7 @@ public:
     void setSimulation(Simulation *simulation);
     QLineSeries *peakSeries(int leg) const { return m_peaks[leg]; }
 
-    void refresh();
+    void refresh() override;
 
 protected:
     void showEvent(QShowEvent *event) override;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <QRegularExpression>
+
 using namespace gaitlab;
 
 namespace {
@@ -114,6 +116,8 @@ QString Simulation::configure(Method method, double dphi, std::uint64_t seed,
     const bool methodChange = method != m_learner->method();
     m_learner = std::move(learner);
     stateReplaced();
+    if (state)
+        probePeriod();
     if (methodChange)
         emit methodChanged(method);
     emit dphiChanged(dphi);
@@ -138,6 +142,8 @@ void Simulation::reset(std::uint64_t seed)
 void Simulation::stateReplaced()
 {
     m_divergenceMessage.clear();
+    m_divergedSettings.reset();
+    m_probedPeriod = 0.0;
     m_gaitIteration = -1;
     clearHistories();
     record();
@@ -147,15 +153,23 @@ void Simulation::stateReplaced()
 
 void Simulation::setRunning(bool running)
 {
-    if (running && m_learner->divergence())
-        running = false;
+    if (running && m_learner->divergence()) {
+        const QString refusal = resumeAfterDivergence();
+        if (!refusal.isEmpty()) {
+            emit runRefused(refusal);
+            running = false;
+        }
+    }
     if (running == m_running)
         return;
     m_running = running;
     m_due = 0.0;
+    m_speedWindowSeconds = 0.0;
+    m_speedWindowDone = 0;
     if (running) {
         m_clock.start();
         m_timer.start();
+        m_achievedSpeed = m_speed;
     } else {
         m_timer.stop();
         m_achievedSpeed = 0.0;
@@ -211,8 +225,15 @@ void Simulation::frame()
     }
     if (done < wanted)
         m_due = 0.0; // behind: drop the rest instead of spiralling
-    const double achieved = elapsed > 0.0 ? done / (elapsed * kIterationsPerSecond) : 0.0;
-    m_achievedSpeed = 0.8 * m_achievedSpeed + 0.2 * achieved;
+    // Over whole seconds: at 0.1× a frame does 0 or 1 iterations, so a per-frame rate
+    // would flicker between 0× and 6×.
+    m_speedWindowSeconds += elapsed;
+    m_speedWindowDone += done;
+    if (m_speedWindowSeconds >= 1.0) {
+        m_achievedSpeed = m_speedWindowDone / (m_speedWindowSeconds * kIterationsPerSecond);
+        m_speedWindowSeconds = 0.0;
+        m_speedWindowDone = 0;
+    }
     checkDivergence();
     if (done > 0)
         emit stateAdvanced();
@@ -245,8 +266,10 @@ void Simulation::recordWalk()
         else if (!m_swings[leg].isEmpty() && m_swings[leg].back().end < 0.0)
             m_swings[leg].back().end = now;
     }
-    if (world.iteration() % kCentreTrailEvery == 0)
+    if (world.iteration() % kCentreTrailEvery == 0) {
         m_centreTrail.push(world.trunkPosition());
+        m_centreTimes.push(now);
+    }
 }
 
 void Simulation::setWalking(bool walking)
@@ -264,6 +287,7 @@ void Simulation::resetWalk()
         swings.clear();
     m_wasStance.fill(true);
     m_centreTrail.clear();
+    m_centreTimes.clear();
     emit stateAdvanced();
 }
 
@@ -295,6 +319,7 @@ void Simulation::clearHistories()
         swings.clear();
     m_wasStance.fill(true);
     m_centreTrail.clear();
+    m_centreTimes.clear();
     m_trace.clear();
     m_trails.clear();
     m_slow.clear();
@@ -310,10 +335,12 @@ void Simulation::checkDivergence()
         return;
     m_divergenceMessage =
         QStringLiteral("%1 became non-finite at iteration %2; the run is paused at the last "
-                       "finite state. To continue, %3, then reset.")
-            .arg(QString::fromStdString(divergence->quantity))
+                       "finite state. To continue, %3 and press Play (it resumes from the "
+                       "last finite state), or reset.")
+            .arg(describeQuantity(QString::fromStdString(divergence->quantity)))
             .arg(divergence->iteration)
             .arg(divergenceAdvice(divergence->quantity, m_learner->settings()));
+    m_divergedSettings = m_learner->settings();
     setRunning(false);
     emit diverged(m_divergenceMessage);
 }
@@ -344,4 +371,106 @@ const GaitMeasurement &Simulation::gait() const
         m_gaitIteration = m_learner->iteration();
     }
     return m_gait;
+}
+
+QString Simulation::formatSpeed(double factor)
+{
+    if (!std::isfinite(factor))
+        return QStringLiteral("–");
+    if (factor < 10.0)
+        return QStringLiteral("%1×").arg(
+            QString::number(factor, 'f', 1).remove(QRegularExpression(QStringLiteral("\\.0$"))));
+    return QStringLiteral("%1×").arg(std::llround(factor));
+}
+
+double Simulation::cpgPeriod() const
+{
+    const double measured = m_learner->cpgPeriod();
+    return measured > 0.0 ? measured : m_probedPeriod;
+}
+
+double Simulation::learnedPeriod() const
+{
+    const LearnerState &s = m_learner->state();
+    if (method() == Method::Plm && s.started && s.a < 0.0)
+        return -1.0 / s.a;
+    return cpgPeriod();
+}
+
+double Simulation::recentWalkingSpeed() const
+{
+    if (m_centreTimes.size() < 2)
+        return 0.0;
+    const double period = cpgPeriod();
+    const double window = period > 0.0 ? 2.0 * period : 4.0;
+    const double now = m_centreTimes.back();
+    std::size_t first = m_centreTimes.size() - 1;
+    while (first > 0 && now - m_centreTimes.at(first - 1) <= window)
+        --first;
+    const double span = now - m_centreTimes.at(first);
+    if (span <= 0.0)
+        return 0.0;
+    const Point2 a = m_centreTrail.at(first), b = m_centreTrail.back();
+    return std::hypot(b.x - a.x, b.y - a.y) / span;
+}
+
+void Simulation::probePeriod()
+{
+    // A copy run ahead until its period detector has two cycles (at most 40 time units).
+    m_probedPeriod = 0.0;
+    if (m_learner->cpgPeriod() > 0.0 || m_learner->divergence())
+        return;
+    try {
+        Learner probe(m_learner->method(), m_learner->settings(), m_learner->legs(),
+                      m_learner->gait(), m_learner->seed());
+        if (probe.restore(m_learner->state()))
+            return;
+        const auto limit = std::int64_t(40.0 / m_learner->settings().dt) + 1;
+        for (std::int64_t i = 0; i < limit && probe.cpgPeriod() <= 0.0; i += 16)
+            if (probe.step(16) < 16)
+                break;
+        m_probedPeriod = probe.cpgPeriod();
+    } catch (const std::exception &) {
+        m_probedPeriod = 0.0;
+    }
+}
+
+QString Simulation::resumeAfterDivergence()
+{
+    if (!m_learner->divergence())
+        return {};
+    const Settings now = m_learner->settings();
+    bool changed = !m_divergedSettings;
+    for (const ParameterInfo &info : parameterTable())
+        if (m_divergedSettings && now.*info.field != (*m_divergedSettings).*info.field)
+            changed = true;
+    if (!changed)
+        return QStringLiteral("The run diverged with these settings and would diverge again: "
+                              "%1 first, or reset.")
+            .arg(divergenceAdvice(m_learner->divergence()->quantity, now));
+    auto learner = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
+                                             m_learner->gait(), m_learner->seed());
+    if (const auto error = learner->restore(m_learner->state()))
+        return QStringLiteral("The last finite state cannot be resumed (%1); reset to continue.")
+            .arg(QString::fromStdString(*error));
+    const double period = cpgPeriod();
+    m_learner = std::move(learner);
+    m_divergenceMessage.clear();
+    m_divergedSettings.reset();
+    m_probedPeriod = period;
+    m_gaitIteration = -1;
+    emit wasReset();
+    emit configurationChanged();
+    return {};
+}
+
+QString Simulation::describeQuantity(const QString &quantity)
+{
+    // Quantities of the state whose names are also hyperparameters (Settings keys).
+    for (const ParameterInfo &info : parameterTable())
+        if (quantity == QString::fromUtf8(info.key))
+            return QStringLiteral("The state quantity %1 (the learner's value, not the "
+                                  "hyperparameter %1)")
+                .arg(quantity);
+    return QStringLiteral("The state quantity %1").arg(quantity);
 }

@@ -111,9 +111,29 @@ public:
     void pause() { setRunning(false); }
     double speed() const { return m_speed; }
     void setSpeed(double factor);
-    // The speed the last frames reached, in units of real time (lower than speed() when the
-    // frame budget is the limit).
+    // The speed the last second reached, in units of real time (lower than speed() when the
+    // frame budget is the limit); averaged over a second so that 0.1× does not flicker.
     double achievedSpeed() const { return m_achievedSpeed; }
+    // "0.1×", "2.5×", "250×", "10000×": never an exponent.
+    static QString formatSpeed(double factor);
+
+    // The CPG period: measured on the running oscillator, or right after a session or a
+    // resume, measured on a copy run ahead from the restored state (0 while unknown).
+    double cpgPeriod() const;
+    // PLM: -1/a once phase learning started; otherwise cpgPeriod().
+    double learnedPeriod() const;
+
+    // The robot's speed over the last two CPG cycles (or 4 s), in m/s; 0 until it walked.
+    double recentWalkingSpeed() const;
+
+    // A run stopped by a divergence resumes from its last finite state once a setting changed;
+    // with the same settings it would diverge again, so this refuses and says why (empty:
+    // resumed or nothing to resume).
+    QString resumeAfterDivergence();
+    // Which state quantity a divergence names, told apart from a hyperparameter of the same
+    // name ("the state quantity eps_sig (the training pulse's vicinity), not the
+    // hyperparameter eps_sig").
+    static QString describeQuantity(const QString &quantity);
 
     // Steps n iterations now (single step, the screenshot mode, tests); returns those done.
     std::int64_t step(std::int64_t n = 1);
@@ -156,6 +176,8 @@ signals:
     void wasReset();
     void walkingChanged(bool walking);
     void diverged(const QString &message);
+    // Play was refused (a divergence not yet fixed), with the reason.
+    void runRefused(const QString &reason);
 
 private:
     void frame();
@@ -165,6 +187,7 @@ private:
     void stateReplaced();
     bool advanceOne();
     void recordWalk();
+    void probePeriod();
 
     std::unique_ptr<gaitlab::Learner> m_learner;
     RingBuffer<gaitlab::LearnerState> m_trace{kTraceCapacity};
@@ -177,9 +200,15 @@ private:
     std::array<RingBuffer<SwingInterval>, gaitlab::kMaxLegs> m_swings{
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
+        RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity),
         RingBuffer<SwingInterval>(kSwingCapacity), RingBuffer<SwingInterval>(kSwingCapacity)};
     std::array<bool, gaitlab::kMaxLegs> m_wasStance{};
     RingBuffer<gaitlab::Point2> m_centreTrail{kCentreTrailCapacity};
+    RingBuffer<double> m_centreTimes{kCentreTrailCapacity};
+    double m_probedPeriod = 0.0;
+    std::optional<gaitlab::Settings> m_divergedSettings;
+    double m_speedWindowSeconds = 0.0;
+    std::int64_t m_speedWindowDone = 0;
     bool m_walking = true;
     mutable gaitlab::GaitMeasurement m_gait;
     mutable std::int64_t m_gaitIteration = -1;

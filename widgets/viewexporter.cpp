@@ -7,6 +7,7 @@
 #include <QContextMenuEvent>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QMenu>
 #include <QMessageBox>
@@ -90,6 +91,39 @@ QImage ViewExporter::renderImage(QWidget *view, double scale)
 
 bool ViewExporter::savePng(QWidget *view, const QString &path, double scale, QString *error)
 {
+    return saveRaster(view, path, scale, "PNG", error);
+}
+
+QString ViewExporter::formatForPath(const QString &path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("png"))
+        return QStringLiteral("PNG");
+    if (suffix == QLatin1String("jpg") || suffix == QLatin1String("jpeg"))
+        return QStringLiteral("JPEG");
+    if (suffix == QLatin1String("svg"))
+        return QStringLiteral("SVG");
+    return {};
+}
+
+bool ViewExporter::saveImage(QWidget *view, const QString &path, double scale, QString *error)
+{
+    const QString format = formatForPath(path);
+    if (format.isEmpty()) {
+        if (error)
+            *error = tr("%1: the image format is chosen from the suffix, one of .png, .jpg, "
+                        ".jpeg or .svg")
+                         .arg(path);
+        return false;
+    }
+    if (format == QLatin1String("SVG"))
+        return saveSvg(view, path, error);
+    return saveRaster(view, path, scale, format.toLatin1().constData(), error);
+}
+
+bool ViewExporter::saveRaster(QWidget *view, const QString &path, double scale, const char *format,
+                              QString *error)
+{
     if (!(scale > 0.0 && scale <= 8.0)) {
         if (error)
             *error = tr("the scale %1 is outside (0, 8]").arg(scale);
@@ -102,15 +136,15 @@ bool ViewExporter::savePng(QWidget *view, const QString &path, double scale, QSt
         return false;
     }
     // Encoded in memory, so that every byte goes through AtomicFile's checked writes.
-    QByteArray png;
-    QBuffer buffer(&png);
+    QByteArray data;
+    QBuffer buffer(&data);
     buffer.open(QIODevice::WriteOnly);
-    if (!renderImage(view, scale).save(&buffer, "PNG")) {
+    if (!renderImage(view, scale).save(&buffer, format, format == QByteArray("JPEG") ? 92 : -1)) {
         if (error)
-            *error = tr("the PNG could not be encoded");
+            *error = tr("the %1 could not be encoded").arg(QString::fromLatin1(format));
         return false;
     }
-    return AtomicFile::save(path, png, error);
+    return AtomicFile::save(path, data, error);
 }
 
 bool ViewExporter::saveSvg(QWidget *view, const QString &path, QString *error)

@@ -21,6 +21,10 @@ public:
     static QImage renderImage(QWidget *view, double scale = 1.0);
     static bool savePng(QWidget *view, const QString &path, double scale, QString *error);
     static bool saveSvg(QWidget *view, const QString &path, QString *error);
+    // PNG, JPEG or SVG by the suffix of path (.png, .jpg/.jpeg, .svg); others are refused.
+    static bool saveImage(QWidget *view, const QString &path, double scale, QString *error);
+    // "PNG", "JPEG", "SVG", or empty for a suffix that is none of these.
+    static QString formatForPath(const QString &path);
 
     // File dialogs (and a scale choice for PNG); report failures in a message box.
     static void exportPngInteractively(QWidget *view, const QString &baseName, QWidget *parent);
@@ -33,6 +37,8 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
+    static bool saveRaster(QWidget *view, const QString &path, double scale, const char *format,
+                           QString *error);
     ViewExporter(QWidget *view, const QString &baseName);
 
     QWidget *m_view = nullptr;
