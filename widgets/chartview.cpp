@@ -117,10 +117,17 @@ void ChartView::applyTicks()
         const int ticks = std::clamp(int(pixels / spacing), 3, 8);
         const double step = niceStep(axis->max() - axis->min(), ticks);
         const int decimals = std::clamp(int(std::ceil(-std::log10(step) - 1e-9)), 0, 8);
-        axis->setTickType(QValueAxis::TicksDynamic);
-        axis->setTickAnchor(std::floor(axis->min() / step) * step);
-        axis->setTickInterval(step);
-        axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+        // Each setter relayouts the chart even when the value is the same: only changes.
+        const double anchor = std::floor(axis->min() / step) * step;
+        const QString format = QStringLiteral("%.%1f").arg(decimals);
+        if (axis->tickType() != QValueAxis::TicksDynamic)
+            axis->setTickType(QValueAxis::TicksDynamic);
+        if (axis->tickAnchor() != anchor)
+            axis->setTickAnchor(anchor);
+        if (axis->tickInterval() != step)
+            axis->setTickInterval(step);
+        if (axis->labelFormat() != format)
+            axis->setLabelFormat(format);
     };
     // Before the first layout the plot area is empty: assume a modest chart.
     tick(horizontalAxis(), area.width() > 0 ? area.width() : 300.0, 70.0);

@@ -30,7 +30,8 @@ void GaitDiagram::setSimulation(Simulation *simulation)
 {
     Simulation *previous = m_simulation;
     m_simulation = simulation;
-    Simulation::bindView(this, previous, simulation, [this] { update(); });
+    Simulation::bindView(
+        this, previous, simulation, [this] { update(); }, 100);
 }
 
 void GaitDiagram::setCycles(double cycles)

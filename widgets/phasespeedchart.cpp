@@ -44,7 +44,8 @@ void PhaseSpeedChart::setSimulation(Simulation *simulation)
 {
     Simulation *previous = m_simulation;
     m_simulation = simulation;
-    Simulation::bindView(this, previous, simulation, [this] { refresh(); });
+    Simulation::bindView(
+        this, previous, simulation, [this] { refresh(); }, 250);
 }
 
 void PhaseSpeedChart::refresh()

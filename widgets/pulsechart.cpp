@@ -114,9 +114,9 @@ void PulseChart::refresh()
         else
             hi = mid;
     }
-    // Two points per pixel of the plot, and never fewer than 1000: the plot area is empty until
-    // the view is first shown.
-    const int maxPoints = std::max(1000, 2 * int(chart()->plotArea().width()));
+    // About a point per pixel of the plot (a minimum and a maximum every two pixels), at
+    // least 300: the plot area is empty until the view is first shown.
+    const int maxPoints = std::max(300, int(chart()->plotArea().width()));
     for (int leg = 0; leg < legs.count(); ++leg)
         m_pulses[leg]->replace(
             decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));

@@ -31,7 +31,8 @@ void PulsePeakChart::setSimulation(Simulation *simulation)
 {
     Simulation *previous = m_simulation;
     m_simulation = simulation;
-    Simulation::bindView(this, previous, simulation, [this] { refresh(); });
+    Simulation::bindView(
+        this, previous, simulation, [this] { refresh(); }, 250);
 }
 
 void PulsePeakChart::refresh()

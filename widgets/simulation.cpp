@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include <QRegularExpression>
@@ -36,13 +37,23 @@ QString divergenceAdvice(const std::string &quantity, const Settings &s)
 } // namespace
 
 void Simulation::bindView(QWidget *view, Simulation *previous, Simulation *next,
-                          const std::function<void()> &redraw)
+                          const std::function<void()> &redraw, int minIntervalMs)
 {
     if (previous)
         disconnect(previous, nullptr, view, nullptr);
     if (next) {
-        connect(next, &Simulation::stateAdvanced, view, [view, redraw] {
-            if (view->isVisible())
+        auto since = std::make_shared<QElapsedTimer>();
+        connect(next, &Simulation::stateAdvanced, view, [view, redraw, next, since, minIntervalMs] {
+            if (!view->isVisible())
+                return;
+            if (minIntervalMs > 0 && next->isRunning() && since->isValid() &&
+                since->elapsed() < minIntervalMs)
+                return;
+            since->start();
+            redraw();
+        });
+        connect(next, &Simulation::runningChanged, view, [view, redraw](bool running) {
+            if (!running && view->isVisible())
                 redraw();
         });
         connect(next, &Simulation::configurationChanged, view, redraw);
@@ -168,11 +179,16 @@ void Simulation::setRunning(bool running)
     m_speedWindowDone = 0;
     if (running) {
         m_clock.start();
+        updateTimerInterval();
         m_timer.start();
         m_achievedSpeed = m_speed;
     } else {
         m_timer.stop();
         m_achievedSpeed = 0.0;
+        if (m_redrawPending) {
+            m_redrawPending = false;
+            emit stateAdvanced();
+        }
     }
     emit runningChanged(running);
 }
@@ -185,7 +201,15 @@ void Simulation::setSpeed(double factor)
     if (factor == m_speed)
         return;
     m_speed = factor;
+    updateTimerInterval();
     emit speedChanged(factor);
+}
+
+void Simulation::updateTimerInterval()
+{
+    // One wake-up per due iteration below 0.6x (10 Hz at 0.1x), the display rate above.
+    const double perIteration = 1000.0 / (m_speed * kIterationsPerSecond);
+    m_timer.setInterval(std::clamp(int(perIteration), kFrameIntervalMs, 100));
 }
 
 std::int64_t Simulation::step(std::int64_t n)
@@ -236,7 +260,13 @@ void Simulation::frame()
     }
     checkDivergence();
     if (done > 0)
+        m_redrawPending = true;
+    if (m_redrawPending && (!m_sinceRedraw.isValid() ||
+                            m_sinceRedraw.elapsed() >= kRedrawIntervalMs - 2 || !m_running)) {
+        m_redrawPending = false;
+        m_sinceRedraw.start();
         emit stateAdvanced();
+    }
 }
 
 bool Simulation::advanceOne()

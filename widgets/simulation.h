@@ -62,12 +62,17 @@ public:
     // Moves a view from the simulation it showed to another (either may be null): redraw runs
     // after each frame the simulation advanced while the view is visible, so hidden views cost
     // nothing, and at once when the configuration changes.
+    // A view of slow quantities (the whole run's a(t), the peaks per cycle) passes a
+    // minimum interval: while running it redraws at most that often, and once when paused.
     static void bindView(QWidget *view, Simulation *previous, Simulation *next,
-                         const std::function<void()> &redraw);
+                         const std::function<void()> &redraw, int minIntervalMs = 0);
     static constexpr double kMinSpeed = 0.1;
     static constexpr double kMaxSpeed = 10000.0;
     static constexpr int kFrameIntervalMs = 16; // display rate, ~60 Hz
-    static constexpr int kFrameBudgetMs = 12;   // learning time per frame
+    // Views redraw at most this often while running (25 Hz), and only after a frame that
+    // advanced; at low speeds the timer wakes only when an iteration is due.
+    static constexpr int kRedrawIntervalMs = 40;
+    static constexpr int kFrameBudgetMs = 12; // learning time per frame
     static constexpr std::size_t kTraceCapacity = 8192;
     static constexpr std::size_t kTrailCapacity = 120;
     static constexpr int kTrailEvery = 10;
@@ -181,6 +186,7 @@ signals:
 
 private:
     void frame();
+    void updateTimerInterval();
     void record();
     void clearHistories();
     void checkDivergence();
@@ -219,5 +225,7 @@ private:
     double m_due = 0.0;
     double m_achievedSpeed = 0.0;
     bool m_running = false;
+    bool m_redrawPending = false;
+    QElapsedTimer m_sinceRedraw;
     std::uint64_t m_kicks = 0;
 };
