@@ -1,14 +1,19 @@
 // gaitlab: the GaitLab window.
 //   gaitlab [--method plm|snm] [--dphi VALUE] [--seed N] [--speed F] [--run]
-//   gaitlab --screenshot FILE.png [--method …] [--dphi …] [--iterations N] [--size WxH]
+//   gaitlab --screenshot FILE.png|.jpg|.svg [--method …] [--dphi …] [--iterations N] [--size WxH]
+//   gaitlab --record FILE.gif|.mp4 --seconds S [--view NAME] [--speed F] [as --screenshot]
 #include <algorithm>
 #include <cstdio>
+#include <string>
+
+#include <unistd.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QRegularExpression>
 #include <QTimer>
 
+#include "animationrecorder.h"
 #include "atomicfile.h"
 #include "mainwindow.h"
 #include "settings.h"
@@ -86,7 +91,23 @@ int main(int argc, char *argv[])
         QStringLiteral("size"),
         QStringLiteral("Window size for the screenshot, WxH (default 1600x1000)."),
         QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size});
+    const QCommandLineOption record(
+        QStringLiteral("record"),
+        QStringLiteral("Learn, then record an animation to FILE (.gif, or .mp4 with ffmpeg) and "
+                       "exit."),
+        QStringLiteral("file"));
+    const QCommandLineOption seconds(
+        QStringLiteral("seconds"),
+        QStringLiteral("Length of the --record animation in seconds (default 10, at most 600), "
+                       "at --speed (default 1)."),
+        QStringLiteral("s"), QStringLiteral("10"));
+    const QCommandLineOption viewOption(
+        QStringLiteral("view"),
+        QStringLiteral("What --record shows: %1 (default hexapod).")
+            .arg(MainWindow::viewNames().join(QStringLiteral(", "))),
+        QStringLiteral("name"), QStringLiteral("hexapod"));
+    parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size, record,
+                       seconds, viewOption});
     // parse(), not process(): a bad command line exits 2 with one "error:" line, like the CLI.
     if (!parser.parse(QApplication::arguments()))
         return fail(parser.errorText());
@@ -101,7 +122,15 @@ int main(int argc, char *argv[])
         return fail(
             QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
 
-    const bool shooting = parser.isSet(screenshot);
+    const bool recording = parser.isSet(record);
+    if (recording && parser.isSet(screenshot))
+        return fail(QStringLiteral("--record and --screenshot are separate runs; give one"));
+    if (!recording)
+        for (const QCommandLineOption *only : {&seconds, &viewOption})
+            if (parser.isSet(*only))
+                return fail(
+                    QStringLiteral("--%1 applies to --record only").arg(only->names().constLast()));
+    const bool shooting = parser.isSet(screenshot) || recording;
     MainWindow window;
     window.setPersistent(!shooting);
     if (!shooting)
@@ -181,10 +210,24 @@ int main(int argc, char *argv[])
             return fail(QStringLiteral("--size %1 is above the maximum %2x%2")
                             .arg(parser.value(size))
                             .arg(kMaxSide));
-        if (ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
+        if (!recording && ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
             return fail(QStringLiteral("--screenshot %1: the format comes from the suffix, one of "
                                        ".png, .jpg, .jpeg or .svg")
                             .arg(parser.value(screenshot)));
+        bool secondsOk = false;
+        const double length = parser.value(seconds).toDouble(&secondsOk);
+        if (recording) {
+            if (!secondsOk)
+                return fail(QStringLiteral("--seconds must be a number, not '%1'")
+                                .arg(parser.value(seconds)));
+            if (const QString refusal = AnimationRecorder::check(parser.value(record), length);
+                !refusal.isEmpty())
+                return fail(refusal);
+            if (!MainWindow::viewNames().contains(parser.value(viewOption)))
+                return fail(QStringLiteral("--view must be one of %1, not '%2'")
+                                .arg(MainWindow::viewNames().join(QStringLiteral(", ")),
+                                     parser.value(viewOption)));
+        }
         bool ok = false;
         const qlonglong count = parser.value(iterations).toLongLong(&ok);
         // The range of gaitlab-cli learn (about 40 minutes at 250 ns a step).
@@ -194,7 +237,8 @@ int main(int argc, char *argv[])
                                        "'%1'")
                             .arg(parser.value(iterations)));
         // Refused before any work: a device is never replaced.
-        if (const QString refusal = AtomicFile::checkTarget(parser.value(screenshot));
+        if (const QString refusal =
+                AtomicFile::checkTarget(parser.value(recording ? record : screenshot));
             !refusal.isEmpty())
             return fail(refusal);
         window.arrangeForSize(QSize(width, height));
@@ -213,8 +257,28 @@ int main(int argc, char *argv[])
         window.refreshViews();
         QApplication::processEvents();
         QString error;
-        if (!ViewExporter::saveImage(&window, parser.value(screenshot), 1.0, &error))
+        if (recording) {
+            // A text progress bar on stderr, redrawn in place on a terminal.
+            const bool terminal = isatty(fileno(stderr));
+            int shown = -1;
+            const bool ok = window.recordAnimation(
+                parser.value(viewOption), parser.value(record), length, &error,
+                [terminal, &shown](int frame, int frames) {
+                    const int percent = 100 * frame / frames;
+                    if (percent == shown || (!terminal && percent % 10 != 0))
+                        return;
+                    shown = percent;
+                    const int bar = percent * 30 / 100;
+                    std::fprintf(stderr, "%srecording [%s%s] %3d%% (%d/%d frames)%s",
+                                 terminal ? "\r" : "", std::string(bar, '#').c_str(),
+                                 std::string(30 - bar, '.').c_str(), percent, frame, frames,
+                                 terminal && frame < frames ? "" : "\n");
+                });
+            if (!ok)
+                return fail(error);
+        } else if (!ViewExporter::saveImage(&window, parser.value(screenshot), 1.0, &error)) {
             return fail(error);
+        }
         if (const auto &divergence = window.simulation()->divergence())
             std::fprintf(stderr, "gaitlab: %s\n",
                          qPrintable(window.simulation()->divergenceMessage()));

@@ -3,18 +3,23 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QIcon>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
+#include <QProgressDialog>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QScrollArea>
@@ -29,6 +34,7 @@
 #include <cmath>
 #include <functional>
 
+#include "animationrecorder.h"
 #include "atomicfile.h"
 #include "autosave.h"
 #include "gaitdiagram.h"
@@ -71,6 +77,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     statusBar()->addWidget(m_messageLabel, 1);
     m_messageTimer.setSingleShot(true);
     connect(&m_messageTimer, &QTimer::timeout, this, &MainWindow::clearStatus);
+    m_recordProgress = new QProgressBar(this);
+    m_recordProgress->setObjectName(QStringLiteral("recordProgress"));
+    m_recordProgress->setMaximumWidth(220);
+    m_recordProgress->setFormat(tr("recording %p%"));
+    m_recordProgress->hide();
+    statusBar()->addPermanentWidget(m_recordProgress);
     m_statusLabel = new QLabel(this);
     m_statusLabel->setObjectName(QStringLiteral("runStatus"));
     m_statusLabel->setTextFormat(Qt::PlainText);
@@ -96,6 +108,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
                               tr("Reset"));
         showStatus(reason, 10000);
     });
+    connect(m_simulation, &Simulation::resumed, this,
+            [this](const QString &message) { showStatus(message, 8000); });
     // A reset, a new method or a resumed run makes every older message stale.
     connect(m_simulation, &Simulation::wasReset, this, [this] {
         if (!m_simulation->divergence())
@@ -298,6 +312,10 @@ void MainWindow::buildMenus()
                              tr("Δφ sweep"));
     exportMenu->addSeparator();
     exportMenu->addAction(tr("Whole window as PNG…"), this, &MainWindow::exportWindowInteractively);
+    file->addAction(tr("Record &animation (GIF%1)…")
+                        .arg(AnimationRecorder::ffmpeg().isEmpty() ? QString() : tr(" or MP4")),
+                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this,
+                    &MainWindow::recordInteractively);
     exportMenu->addAction(
         tr("Trace as CSV (the last %1 iterations)…").arg(Simulation::kTraceCapacity), this,
         &MainWindow::exportTracesInteractively);
@@ -920,4 +938,120 @@ void MainWindow::showHelpText(const QString &title, const QString &html)
     layout->addWidget(buttons);
     dialog->resize(560, 520);
     dialog->show();
+}
+
+QStringList MainWindow::viewNames()
+{
+    return {QStringLiteral("window"),      QStringLiteral("hexapod"),
+            QStringLiteral("limit-cycle"), QStringLiteral("phase-circle"),
+            QStringLiteral("pulses"),      QStringLiteral("gait-diagram"),
+            QStringLiteral("phase-speed"), QStringLiteral("pulse-peaks")};
+}
+
+QWidget *MainWindow::viewByName(const QString &name)
+{
+    if (name == QLatin1String("window"))
+        return this;
+    for (QWidget *view :
+         std::initializer_list<QWidget *>{m_limitCycle, m_phaseCircle, m_hexapod, m_pulses,
+                                          m_gaitDiagram, m_phaseSpeed, m_pulsePeaks})
+        if (view->objectName() == name)
+            return view;
+    return nullptr;
+}
+
+bool MainWindow::recordAnimation(const QString &viewName, const QString &path, double seconds,
+                                 QString *error, const std::function<void(int, int)> &onProgress)
+{
+    QWidget *view = viewByName(viewName);
+    if (!view) {
+        if (error)
+            *error = tr("no view named '%1'; one of %2")
+                         .arg(viewName, viewNames().join(QStringLiteral(", ")));
+        return false;
+    }
+    if (m_recorder) {
+        if (error)
+            *error = tr("a recording is already running");
+        return false;
+    }
+    // A view in a tab that is not shown (a(t) behind the pulse peaks) is brought forward.
+    if (view == m_phaseSpeed || view == m_pulsePeaks)
+        m_slowTabs->setCurrentWidget(view);
+    m_tabs->setCurrentIndex(0);
+    AnimationRecorder recorder;
+    m_recorder = &recorder;
+    m_recordProgress->setValue(0);
+    m_recordProgress->show();
+    connect(&recorder, &AnimationRecorder::progress, this,
+            [this, onProgress](int frame, int frames) {
+                m_recordProgress->setMaximum(frames);
+                m_recordProgress->setValue(frame);
+                if (onProgress)
+                    onProgress(frame, frames);
+            });
+    const bool ok = recorder.record(
+        view, m_simulation, path, seconds, [this] { refreshViews(); }, error);
+    m_recorder = nullptr;
+    m_recordProgress->hide();
+    return ok;
+}
+
+void MainWindow::recordInteractively()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Record animation"));
+    auto *form = new QFormLayout(&dialog);
+    auto *views = new QComboBox(&dialog);
+    const QStringList titles{tr("Whole window"), tr("Robot"),      tr("Limit cycle"),
+                             tr("Phase circle"), tr("Pulses"),     tr("Gait diagram"),
+                             tr("Phase speed"),  tr("Pulse peaks")};
+    for (int i = 0; i < viewNames().size(); ++i)
+        views->addItem(titles[i], viewNames()[i]);
+    views->setCurrentIndex(1);
+    form->addRow(tr("View"), views);
+    auto *seconds = new QDoubleSpinBox(&dialog);
+    seconds->setRange(0.5, AnimationRecorder::kMaxSeconds);
+    seconds->setValue(10.0);
+    seconds->setSuffix(tr(" s"));
+    form->addRow(tr("Length"), seconds);
+    form->addRow(new QLabel(tr("%1 frames a second at the current speed (%2); GIF%3.")
+                                .arg(AnimationRecorder::kFramesPerSecond)
+                                .arg(Simulation::formatSpeed(m_simulation->speed()))
+                                .arg(AnimationRecorder::ffmpeg().isEmpty()
+                                         ? tr(" (MP4 needs ffmpeg, which is not installed)")
+                                         : tr(" or MP4")),
+                            &dialog));
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const QString filter = AnimationRecorder::ffmpeg().isEmpty()
+                               ? tr("Animated GIF (*.gif)")
+                               : tr("Animated GIF (*.gif);;MP4 video (*.mp4)");
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Record animation"),
+        QDir::home().filePath(views->currentData().toString() + QStringLiteral(".gif")), filter);
+    if (path.isEmpty())
+        return;
+    if (AnimationRecorder::formatForPath(path).isEmpty())
+        path += QStringLiteral(".gif");
+    QProgressDialog progress(tr("Recording…"), tr("Cancel"), 0, 100, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    QString error;
+    const bool ok = recordAnimation(views->currentData().toString(), path, seconds->value(), &error,
+                                    [this, &progress](int frame, int frames) {
+                                        progress.setMaximum(frames);
+                                        progress.setValue(frame);
+                                        if (progress.wasCanceled() && m_recorder)
+                                            m_recorder->cancel();
+                                    });
+    progress.close();
+    if (ok)
+        showStatus(tr("Recorded %1").arg(QDir::toNativeSeparators(path)), 8000);
+    else
+        showProblem(tr("The animation was not recorded: %1").arg(error));
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
@@ -78,6 +80,16 @@ public:
     QString manualHtml() const;
     QString shortcutsHtml() const;
 
+    // The views an animation or image can show, by the names --view takes ("hexapod",
+    // "pulses", …, "window" for the whole window); null for an unknown name.
+    QWidget *viewByName(const QString &name);
+    static QStringList viewNames();
+    // Records seconds of the named view as GIF or MP4 (by the suffix) while the run goes on;
+    // progress goes to the window's progress bar and to onProgress (if given).
+    bool recordAnimation(const QString &viewName, const QString &path, double seconds,
+                         QString *error = nullptr,
+                         const std::function<void(int, int)> &onProgress = {});
+
     // Pulls every view up to date now (the screenshot mode; normally the frame timer does).
     void refreshViews();
 
@@ -107,6 +119,7 @@ private:
     void savePresetInteractively();
     void updateRecentMenu();
     void showHelpText(const QString &title, const QString &html);
+    void recordInteractively();
 
     Simulation *m_simulation = nullptr;
     LimitCycleView *m_limitCycle = nullptr;
@@ -136,6 +149,8 @@ private:
     QMenu *m_speedMenu = nullptr;
     QMenu *m_recentMenu = nullptr;
     QMenu *m_presetMenu = nullptr;
+    class QProgressBar *m_recordProgress = nullptr;
+    class AnimationRecorder *m_recorder = nullptr;
     bool m_modified = false;
     Autosave *m_autosave = nullptr;
     QString m_sessionName;

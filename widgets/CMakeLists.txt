@@ -1,10 +1,12 @@
 # Qt views and panels (issue 4): each view its own class, reading a Simulation.
 add_library(gaitlab_widgets STATIC
+    animationrecorder.cpp animationrecorder.h
     autosave.cpp autosave.h
     chartstyle.h
     chartview.cpp chartview.h
     decimatedhistory.h
     gaitdiagram.cpp gaitdiagram.h
+    gifwriter.cpp gifwriter.h
     hexapodview.cpp hexapodview.h
     legpalette.h
     limitcycleview.cpp limitcycleview.h
@@ -23,5 +25,7 @@ add_library(gaitlab_widgets STATIC
     viewexporter.cpp viewexporter.h
 )
 target_include_directories(gaitlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitlab_widgets PUBLIC gaitlab_core gaitlab_fileio Qt6::Widgets Qt6::Charts Qt6::Svg)
+find_package(GIF 5 REQUIRED)
+target_link_libraries(gaitlab_widgets PUBLIC gaitlab_core gaitlab_fileio Qt6::Widgets Qt6::Charts Qt6::Svg
+                      PRIVATE GIF::GIF)
 target_compile_options(gaitlab_widgets PRIVATE -Wall -Wextra)

@@ -12,12 +12,16 @@ MessageBanner::MessageBanner(QWidget *parent) : QFrame(parent)
         QStringLiteral("#messageBanner { background: #fdecea; border: 1px solid #d6a0a0; "
                        "border-radius: 3px; } #messageBanner QLabel { color: #7a1f1f; }"));
     auto *layout = new QHBoxLayout(this);
-    layout->setContentsMargins(10, 6, 6, 6);
+    // At most two lines (the whole text in the tooltip): a long message must not squeeze the
+    // charts below it.
+    layout->setContentsMargins(8, 2, 4, 2);
     m_label = new QLabel(this);
     m_label->setWordWrap(true);
     // Callers pass escaped HTML: the text is always read as rich text, never guessed.
     m_label->setTextFormat(Qt::RichText);
     m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_label->setMaximumHeight(2 * m_label->fontMetrics().lineSpacing() + 2);
+    m_label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     layout->addWidget(m_label, 1);
     m_action = new QPushButton(this);
     layout->addWidget(m_action);
@@ -34,6 +38,7 @@ MessageBanner::MessageBanner(QWidget *parent) : QFrame(parent)
 void MessageBanner::showMessage(const QString &text, const QString &actionText)
 {
     m_label->setText(text);
+    m_label->setToolTip(text);
     m_action->setText(actionText);
     m_action->setVisible(!actionText.isEmpty());
     show();

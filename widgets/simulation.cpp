@@ -478,19 +478,52 @@ QString Simulation::resumeAfterDivergence()
         return QStringLiteral("The run diverged with these settings and would diverge again: "
                               "%1 first, or reset.")
             .arg(divergenceAdvice(m_learner->divergence()->quantity, now));
-    auto learner = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
-                                             m_learner->gait(), m_learner->seed());
-    if (const auto error = learner->restore(m_learner->state()))
-        return QStringLiteral("The last finite state cannot be resumed (%1); reset to continue.")
-            .arg(QString::fromStdString(*error));
+    // The last finite state may already hold values the new settings cannot bring back
+    // (|y| near 1e300 after dt = 0.5): resume from the newest state of the trace that the
+    // new settings carry on for 200 iterations without diverging.
+    const auto resumable = [this, &now](const LearnerState &state) -> std::unique_ptr<Learner> {
+        try {
+            auto probe = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
+                                                   m_learner->gait(), m_learner->seed());
+            if (probe->restore(state) || probe->step(200) != 200 || probe->divergence())
+                return nullptr;
+            auto learner = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
+                                                     m_learner->gait(), m_learner->seed());
+            return learner->restore(state) ? nullptr : std::move(learner);
+        } catch (const std::exception &) {
+            return nullptr;
+        }
+    };
+    std::unique_ptr<Learner> learner = resumable(m_learner->state());
+    std::int64_t from = m_learner->iteration();
+    for (std::size_t back = 1; !learner && back <= 64 && back * 64 <= m_trace.size(); ++back) {
+        const LearnerState &state = m_trace.at(m_trace.size() - back * 64);
+        learner = resumable(state);
+        from = state.iteration;
+    }
+    if (!learner)
+        return QStringLiteral("No state of the last %1 iterations can continue with these "
+                              "settings (the values had run away); reset to continue.")
+            .arg(m_trace.size());
     const double period = cpgPeriod();
+    const bool rewound = from != m_learner->iteration();
     m_learner = std::move(learner);
     m_divergenceMessage.clear();
     m_divergedSettings.reset();
-    m_probedPeriod = period;
     m_gaitIteration = -1;
+    if (rewound) {
+        // The histories after the resumed state showed the run-away: they go.
+        clearHistories();
+        record();
+    }
+    m_probedPeriod = period;
     emit wasReset();
     emit configurationChanged();
+    emit resumed(
+        rewound ? QStringLiteral("Resumed from iteration %1, the last state the new "
+                                 "settings can continue.")
+                      .arg(from)
+                : QStringLiteral("Resumed from the last finite state, iteration %1.").arg(from));
     return {};
 }
 

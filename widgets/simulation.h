@@ -183,6 +183,8 @@ signals:
     void diverged(const QString &message);
     // Play was refused (a divergence not yet fixed), with the reason.
     void runRefused(const QString &reason);
+    // A diverged run resumed, from which iteration.
+    void resumed(const QString &message);
 
 private:
     void frame();

@@ -33,3 +33,8 @@ foreach(test tst_sessionfile tst_autosave)
 endforeach()
 target_compile_definitions(tst_sessionfile PRIVATE
     GAITLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+
+# Issue 11: the window at any size, honest metrics, quiet CPU, the missing features.
+gaitlab_widget_test(tst_window tst_window.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
+target_link_libraries(tst_window PRIVATE gaitlab_window)
+set_target_properties(tst_window PROPERTIES AUTORCC ON)

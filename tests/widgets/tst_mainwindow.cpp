@@ -29,6 +29,7 @@
 #include "sessionfile.h"
 #include "simulation.h"
 #include "statecsv.h"
+#include "tracecsv.h"
 #include "viewexporter.h"
 
 using namespace gaitlab;
@@ -247,7 +248,7 @@ void TestMainWindow::divergencePausesWithABanner()
     QVERIFY2(banner.contains(QString::fromStdString(divergence.quantity)), qPrintable(banner));
     QVERIFY2(banner.contains(QString::number(divergence.iteration)), qPrintable(banner));
     QVERIFY2(banner.contains(QStringLiteral("dt")), qPrintable(banner));
-    QVERIFY(window.statusBar()->currentMessage().contains(QString::number(divergence.iteration)));
+    QVERIFY(window.statusMessage().contains(QString::number(divergence.iteration)));
     // The views hold the last finite state.
     for (const QPointF &p : window.pulseChart()->pulseSeries(0)->points())
         QVERIFY(std::isfinite(p.y()));
@@ -281,9 +282,11 @@ void TestMainWindow::exportsTracesAndTheWindow()
     QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
     const QList<QByteArray> lines = file.readAll().split('\n');
     QCOMPARE(lines.first(),
-             QByteArray::fromStdString(stateCsvHeader(window.simulation()->legs().count())));
+             QByteArray::fromStdString(TraceCsv::header(window.simulation()->method(),
+                                                        window.simulation()->legs().count())));
     QCOMPARE(lines.size(), 701 + 2); // header, 701 states, trailing newline
-    QCOMPARE(lines[701], QByteArray::fromStdString(stateCsvRow(window.simulation()->state())));
+    QCOMPARE(lines[701], QByteArray::fromStdString(TraceCsv::row(
+                             window.simulation()->state(), window.simulation()->settings().dt)));
     const QString png = m_dir.filePath(QStringLiteral("window.png"));
     QVERIFY2(ViewExporter::savePng(&window, png, 1.0, &error), qPrintable(error));
     QImageReader reader(png);
