@@ -210,10 +210,6 @@ int main(int argc, char *argv[])
             return fail(QStringLiteral("--size %1 is above the maximum %2x%2")
                             .arg(parser.value(size))
                             .arg(kMaxSide));
-        if (!recording && ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
-            return fail(QStringLiteral("--screenshot %1: the format comes from the suffix, one of "
-                                       ".png, .jpg, .jpeg or .svg")
-                            .arg(parser.value(screenshot)));
         bool secondsOk = false;
         const double length = parser.value(seconds).toDouble(&secondsOk);
         if (recording) {
@@ -241,6 +237,10 @@ int main(int argc, char *argv[])
                 AtomicFile::checkTarget(parser.value(recording ? record : screenshot));
             !refusal.isEmpty())
             return fail(refusal);
+        if (!recording && ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
+            return fail(QStringLiteral("--screenshot %1: the format comes from the suffix, one of "
+                                       ".png, .jpg, .jpeg or .svg")
+                            .arg(parser.value(screenshot)));
         window.arrangeForSize(QSize(width, height));
         window.resize(width, height);
         window.show();

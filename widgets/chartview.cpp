@@ -46,6 +46,8 @@ void ChartView::captureRanges()
         m_rangeX = QPointF(x->min(), x->max());
     if (QValueAxis *y = verticalAxis())
         m_rangeY = QPointF(y->min(), y->max());
+    m_autoX = m_rangeX;
+    m_autoY = m_rangeY;
 }
 
 void ChartView::zoomBy(double factor, QPointF at)
@@ -95,7 +97,13 @@ void ChartView::resetZoom()
     if (!m_zoomed)
         return;
     m_zoomed = false;
+    // The ranges from before the zoom, then whatever the data says now (a subclass's refresh).
+    if (QValueAxis *x = horizontalAxis())
+        x->setRange(m_autoX.x(), m_autoX.y());
+    if (QValueAxis *y = verticalAxis())
+        y->setRange(m_autoY.x(), m_autoY.y());
     refresh();
+    applyTicks();
     emit zoomChanged(false);
 }
 

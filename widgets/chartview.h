@@ -69,6 +69,8 @@ private:
     bool m_zoomed = false;
     QPointF m_rangeX;
     QPointF m_rangeY;
+    QPointF m_autoX;
+    QPointF m_autoY;
     std::optional<QPointF> m_dragFrom;
     bool m_compact = false;
     bool m_tiny = false;

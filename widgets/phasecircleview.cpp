@@ -176,16 +176,7 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
             const QPointF at = polar(centre, radius + dotLevel[leg] * spacing, dots[leg]);
             painter.setPen(QPen(leg == 6 ? QColor(0x60, 0x60, 0x60) : QColor(Qt::white), 1.0));
             painter.setBrush(LegPalette::color(leg));
-            painter.drawEllipse(at, kDotRadius, kDotRadius);
-            // The leg's number inside its dot: colour alone never tells legs apart.
-            QFont small = font();
-            small.setPixelSize(int(kDotRadius * 1.15));
-            small.setBold(true);
-            painter.setFont(small);
-            painter.setPen(LegPalette::textColor(leg));
-            painter.drawText(
-                QRectF(at.x() - kDotRadius, at.y() - kDotRadius, 2 * kDotRadius, 2 * kDotRadius),
-                Qt::AlignCenter, QString::number(leg + 1));
+            drawLegMarker(painter, leg, at, kDotRadius);
         }
         painter.setFont(font());
     } else {
@@ -204,7 +195,7 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
         const QPointF at = origin + QPointF(0, leg * line);
         painter.setPen(Qt::NoPen);
         painter.setBrush(LegPalette::color(leg));
-        painter.drawEllipse(at + QPointF(5, 7), 4.5, 4.5);
+        drawLegMarker(painter, leg, at + QPointF(5, 7), 4.5);
         painter.setPen(QColor(0x33, 0x33, 0x33));
         const QString error = gait.valid
                                   ? QStringLiteral("%1%2 rad")
@@ -242,4 +233,17 @@ void PhaseCircleView::paintEvent(QPaintEvent *)
         painter.drawText(QRectF(key.x() + 14, key.y() + line, kLegendWidth - 18, line),
                          Qt::AlignLeft | Qt::AlignVCenter, plm ? tr("m_i") : tr("measured"));
     }
+}
+
+void PhaseCircleView::drawLegMarker(QPainter &painter, int leg, QPointF at, double radius)
+{
+    // The side's shape as well as the colour (LegPalette::markerShape): left legs are
+    // circles, right legs diamonds.
+    if (LegPalette::markerShape(leg) == QScatterSeries::MarkerShapeCircle) {
+        painter.drawEllipse(at, radius, radius);
+        return;
+    }
+    const double r = radius * 1.2;
+    painter.drawPolygon(QPolygonF{at + QPointF(0, -r), at + QPointF(r, 0), at + QPointF(0, r),
+                                  at + QPointF(-r, 0)});
 }

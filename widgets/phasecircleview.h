@@ -1,5 +1,7 @@
 #pragma once
 
+class QPainter;
+
 #include <QPointF>
 #include <QPointer>
 #include <QWidget>
@@ -30,6 +32,7 @@ protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
+    static void drawLegMarker(QPainter &painter, int leg, QPointF at, double radius);
     QRectF circleArea() const;
 
     QPointer<Simulation> m_simulation;

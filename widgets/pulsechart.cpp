@@ -115,8 +115,9 @@ void PulseChart::refresh()
             hi = mid;
     }
     // About a point per pixel of the plot (a minimum and a maximum every two pixels), at
-    // least 300: the plot area is empty until the view is first shown.
-    const int maxPoints = std::max(300, int(chart()->plotArea().width()));
+    // least 300; 1000 while the plot area is empty (until the view is first shown).
+    const double plotWidth = chart()->plotArea().width();
+    const int maxPoints = plotWidth > 0.0 ? std::max(300, int(plotWidth)) : 1000;
     for (int leg = 0; leg < legs.count(); ++leg)
         m_pulses[leg]->replace(
             decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -11,6 +12,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QMetaObject>
 #include <QPointer>
@@ -21,6 +23,7 @@
 #include <QValueAxis>
 
 #include "chartstyle.h"
+#include "chartview.h"
 #include "leglayout.h"
 #include "viewexporter.h"
 
@@ -69,7 +72,34 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     m_status->setWordWrap(true);
 
     QChart *chart = ChartStyle::makeChart(tr("Δφ sweep: success rate and convergence"));
-    m_axisDphi = ChartStyle::makeAxis(tr("Δφ (rad)"));
+    // Ticks at the fractions of π, the named gaits among them.
+    auto *dphiAxis = new QCategoryAxis;
+    dphiAxis->setTitleText(tr("Δφ"));
+    QFont tickFont = dphiAxis->labelsFont();
+    tickFont.setPointSizeF(tickFont.pointSizeF() * 0.85);
+    dphiAxis->setLabelsFont(tickFont);
+    QFont axisTitleFont = dphiAxis->titleFont();
+    axisTitleFont.setPointSizeF(axisTitleFont.pointSizeF() * 0.85);
+    axisTitleFont.setBold(false);
+    dphiAxis->setTitleFont(axisTitleFont);
+    dphiAxis->setGridLineColor(QColor(0xe6, 0xe6, 0xe6));
+    dphiAxis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    dphiAxis->setProperty("gaitlabFixedTicks", true);
+    const struct
+    {
+        const char *label;
+        double value;
+    } ticks[] = {{"0", 0.0},
+                 {"π/6", kPi / 6.0},
+                 {"π/3 wave", kPi / 3.0},
+                 {"π/2", kPi / 2.0},
+                 {"2π/3 transition", 2.0 * kPi / 3.0},
+                 {"5π/6", 5.0 * kPi / 6.0},
+                 {"π tripod", kPi}};
+    for (const auto &tick : ticks)
+        dphiAxis->append(QString::fromUtf8(tick.label), tick.value);
+    dphiAxis->setStartValue(0.0);
+    m_axisDphi = dphiAxis;
     m_axisDphi->setRange(0.0, kPi);
     m_axisRate = ChartStyle::makeAxis(tr("success rate"));
     m_axisRate->setRange(0.0, 1.0);
@@ -101,7 +131,20 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     m_mirrored->attachAxis(m_axisRate);
     m_convergence->attachAxis(m_axisDphi);
     m_convergence->attachAxis(m_axisIteration);
-    m_chartView = new QChartView(chart);
+    // The named gaits as thin vertical lines over the whole rate axis.
+    for (double gait : {kPi / 3.0, 2.0 * kPi / 3.0, kPi}) {
+        auto *line = new QLineSeries;
+        line->append(gait, 0.0);
+        line->append(gait, 1.0);
+        line->setPen(ChartStyle::pen(QColor(0x99, 0x99, 0x99), 1.0, Qt::DashLine));
+        chart->addSeries(line);
+        line->attachAxis(m_axisDphi);
+        line->attachAxis(m_axisRate);
+        for (QLegendMarker *marker : chart->legend()->markers(line))
+            marker->setVisible(false);
+        m_gaitMarks.append(line);
+    }
+    m_chartView = new ChartView(chart);
     ChartStyle::prepareView(m_chartView);
     m_chartView->setMinimumSize(360, 240);
     ViewExporter::attach(m_chartView, QStringLiteral("sweep"));
@@ -134,7 +177,13 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_chartView, 1);
 
     for (QDoubleSpinBox *box : {m_dphiFrom, m_dphiTo, m_dphiStep})
-        connect(box, &QDoubleSpinBox::valueChanged, this, [this]() { m_specDphis.clear(); });
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this]() {
+            m_specDphis.clear();
+            showEstimate();
+        });
+    for (QSpinBox *box : {m_seedFrom, m_seedTo, m_iterations, m_threads})
+        connect(box, &QSpinBox::valueChanged, this, &SweepPanel::showEstimate);
+    showEstimate();
     connect(m_run, &QPushButton::clicked, this, &SweepPanel::start);
     connect(m_cancel, &QPushButton::clicked, this, &SweepPanel::cancel);
 }
@@ -195,9 +244,11 @@ void SweepPanel::start()
     m_progress->setValue(0);
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
-    m_status->setText(tr("Sweeping %1 Δφ values × %2 seeds…")
+    m_status->setText(tr("Sweeping %1 Δφ values × %2 seeds, %3…")
                           .arg(sweepSpec.dphis.size())
-                          .arg(sweepSpec.seedTo - sweepSpec.seedFrom + 1));
+                          .arg(sweepSpec.seedTo - sweepSpec.seedFrom + 1)
+                          .arg(formatDuration(estimateSeconds(sweepSpec))));
+    m_clock.start();
     // The worker only reaches the panel through queued calls on a QPointer, and the panel's
     // destructor cancels and joins it, so it never touches a destroyed widget.
     QPointer<SweepPanel> self(this);
@@ -255,6 +306,12 @@ void SweepPanel::onProgress(int percent)
     if (percent <= m_progress->value())
         return;
     m_progress->setValue(percent);
+    if (percent > 0 && percent < 100 && m_clock.isValid()) {
+        const double elapsed = m_clock.elapsed() / 1000.0;
+        m_status->setText(tr("%1% done, %2 left.")
+                              .arg(percent)
+                              .arg(formatDuration(elapsed * (100 - percent) / percent)));
+    }
     emit progressChanged(percent);
 }
 
@@ -312,4 +369,44 @@ bool SweepPanel::savePng(const QString &path, double scale, QString *error) cons
 bool SweepPanel::saveSvg(const QString &path, QString *error) const
 {
     return ViewExporter::saveSvg(m_chartView, path, error);
+}
+
+double SweepPanel::estimateSeconds(const SweepSpec &spec)
+{
+    const double instances = double(spec.dphis.size()) * double(spec.seedTo - spec.seedFrom + 1);
+    const double threads = std::clamp<double>(spec.threads, 1.0, std::max(1.0, instances));
+    return instances * double(spec.iterations) * kSecondsPerInstanceIteration / threads;
+}
+
+QString SweepPanel::formatDuration(double seconds)
+{
+    if (seconds < 1.0)
+        return tr("under a second");
+    if (seconds < 90.0)
+        return tr("about %1 s").arg(std::lround(seconds));
+    if (seconds < 5400.0)
+        return tr("about %1 min").arg(std::lround(seconds / 60.0));
+    return tr("about %1 h").arg(seconds / 3600.0, 0, 'f', 1);
+}
+
+QString SweepPanel::estimate() const
+{
+    const SweepSpec current = spec();
+    return tr("%1 Δφ values × %2 seeds × %3 iterations on %4 threads: %5.")
+        .arg(current.dphis.size())
+        .arg(current.seedTo - current.seedFrom + 1)
+        .arg(current.iterations)
+        .arg(current.threads)
+        .arg(formatDuration(estimateSeconds(current)));
+}
+
+void SweepPanel::showEstimate()
+{
+    if (!isRunning())
+        m_status->setText(estimate());
+}
+
+QString SweepPanel::statusText() const
+{
+    return m_status->text();
 }

@@ -5,6 +5,8 @@
 #include <thread>
 #include <vector>
 
+#include <QElapsedTimer>
+#include <QList>
 #include <QWidget>
 
 #include "gaitsweep.h"
@@ -47,6 +49,16 @@ public:
     QPushButton *runButton() const { return m_run; }
     QPushButton *cancelButton() const { return m_cancel; }
 
+    // The time a sweep takes, from the measured cost of an instance-iteration (about 24 ns
+    // on one thread, the batch kernels) over the threads it can use.
+    static constexpr double kSecondsPerInstanceIteration = 2.4e-8;
+    static double estimateSeconds(const gaitlab::SweepSpec &spec);
+    static QString formatDuration(double seconds);
+    // "5 Δφ values × 8 seeds × 20000 iterations on 4 threads: about 2 s."
+    QString estimate() const;
+    QString statusText() const;
+    QValueAxis *dphiAxis() const { return m_axisDphi; }
+
     bool savePng(const QString &path, double scale, QString *error) const;
     bool saveSvg(const QString &path, QString *error) const;
 
@@ -66,6 +78,7 @@ private:
     void onFinished(std::vector<gaitlab::SweepRow> rows, bool cancelled, double seconds);
     void plot();
     void stopWorker();
+    void showEstimate();
 
     QComboBox *m_method = nullptr;
     QDoubleSpinBox *m_dphiFrom = nullptr;
@@ -87,6 +100,8 @@ private:
     QLineSeries *m_success = nullptr;
     QLineSeries *m_mirrored = nullptr;
     QLineSeries *m_convergence = nullptr;
+    QList<QLineSeries *> m_gaitMarks;
+    QElapsedTimer m_clock;
 
     gaitlab::SweepSpec m_base; // settings and anything the controls do not show
     std::vector<double> m_specDphis;

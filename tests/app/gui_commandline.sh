@@ -25,7 +25,7 @@ expect_refused --screenshot "$work/s.png" --iterations 10000000001
 [ ! -e "$work/s.png" ] || fail "a refused screenshot wrote a file"
 
 mkfifo "$work/fifo"
-expect_refused --screenshot "$work/fifo" --iterations 0 --size 400x300
+expect_refused --screenshot "$work/fifo" --iterations 0 --size 640x480
 grep -q "^error: $work/fifo is not a regular file$" "$work/err" || fail "fifo: $(cat "$work/err")"
 [ -p "$work/fifo" ] || fail "--screenshot replaced the FIFO"
 
@@ -45,5 +45,40 @@ grep -q "^error: cannot write $work/shot.png: File too large$" "$work/err" ||
 rc=$?
 [ $rc -eq 0 ] || fail "screenshot exit $rc: $(cat "$work/err")"
 tail -c 8 "$work/shot.png" | od -An -c | grep -q 'I   E   N   D' || fail "no PNG end marker"
+
+# Issue 11: sizes below the window's minimum and above the maximum are refused with the limit
+# named; the image format comes from the suffix; --record checks its options before work.
+expect_refused --screenshot "$work/s.png" --size 200x200
+grep -q "minimum 640x480" "$work/err" || fail "--size 200x200: $(cat "$work/err")"
+expect_refused --screenshot "$work/s.png" --size 10x10
+grep -q "minimum 640x480" "$work/err" || fail "--size 10x10: $(cat "$work/err")"
+expect_refused --screenshot "$work/s.png" --size 99999x99999
+grep -q "maximum 8192x8192" "$work/err" || fail "--size 99999x99999: $(cat "$work/err")"
+expect_refused --screenshot "$work/v.bmp" --iterations 0
+expect_refused --record "$work/v.avi" --seconds 1
+expect_refused --record "$work/v.gif" --seconds 0
+expect_refused --record "$work/v.gif" --seconds 1 --view nothing
+expect_refused --seconds 1
+[ ! -e "$work/v.bmp" ] && [ ! -e "$work/v.gif" ] || fail "a refused run wrote a file"
+
+"$cli" --screenshot "$work/v.jpg" --iterations 100 --size 1024x700 >"$work/out" 2>"$work/err" ||
+    fail "jpeg screenshot: $(cat "$work/err")"
+head -c 3 "$work/v.jpg" | od -An -tx1 | grep -q "ff d8 ff" || fail "--screenshot v.jpg is not JPEG"
+"$cli" --screenshot "$work/v.svg" --iterations 100 --size 1024x700 >"$work/out" 2>"$work/err" ||
+    fail "svg screenshot: $(cat "$work/err")"
+grep -q "<svg" "$work/v.svg" || fail "--screenshot v.svg is not SVG"
+"$cli" --record "$work/v.gif" --seconds 0.5 --view pulses --iterations 200 --size 1024x700 \
+    >"$work/out" 2>"$work/err" || fail "--record: $(cat "$work/err")"
+head -c 6 "$work/v.gif" | grep -q "GIF89a" || fail "--record v.gif is not a GIF"
+grep -q "100%" "$work/err" || fail "--record showed no progress: $(cat "$work/err")"
+
+# --help and --screenshot need no display and no QT_QPA_PLATFORM from the user.
+env -u QT_QPA_PLATFORM -u DISPLAY -u WAYLAND_DISPLAY "$cli" --help >"$work/out" 2>"$work/err" ||
+    fail "headless --help: exit $? $(cat "$work/err")"
+grep -q -- "--record" "$work/out" || fail "--help does not list --record"
+env -u QT_QPA_PLATFORM -u DISPLAY -u WAYLAND_DISPLAY "$cli" --screenshot "$work/h.png" \
+    --iterations 10 --size 1024x700 >"$work/out" 2>"$work/err" ||
+    fail "headless --screenshot: exit $? $(cat "$work/err")"
+[ -s "$work/h.png" ] || fail "headless --screenshot wrote nothing"
 
 finish "gaitlab command line"

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCategoryAxis>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -39,6 +40,7 @@
 #include "pulsechart.h"
 #include "sessionfile.h"
 #include "simulation.h"
+#include "sweeppanel.h"
 #include "tracecsv.h"
 #include "viewexporter.h"
 
@@ -127,6 +129,7 @@ private slots:
     void asksBeforeLosingChanges();
     void scaleBarAndRoundTicks_data();
     void scaleBarAndRoundTicks();
+    void sweepEstimatesAndMarksTheGaits();
     void recordsAnAnimatedGif_data();
     void recordsAnAnimatedGif();
 
@@ -738,6 +741,28 @@ void TestWindow::scaleBarAndRoundTicks()
     QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
                  std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9,
              qPrintable(QString::number(interval)));
+}
+
+// The sweep says how long it will take before it starts, ticks Δφ at fractions of π and
+// marks the named gaits; its chart zooms like the others.
+void TestWindow::sweepEstimatesAndMarksTheGaits()
+{
+    SweepPanel panel;
+    QVERIFY2(panel.statusText().contains(QStringLiteral("iterations on")),
+             qPrintable(panel.statusText()));
+    SweepSpec spec = panel.spec();
+    spec.threads = 1;
+    const double one = SweepPanel::estimateSeconds(spec);
+    spec.threads = 4;
+    QVERIFY(SweepPanel::estimateSeconds(spec) < one);
+    QCOMPARE(SweepPanel::formatDuration(0.2), QStringLiteral("under a second"));
+    QCOMPARE(SweepPanel::formatDuration(600.0), QStringLiteral("about 10 min"));
+    auto *axis = qobject_cast<QCategoryAxis *>(panel.dphiAxis());
+    QVERIFY(axis);
+    QVERIFY(axis->categoriesLabels().contains(QStringLiteral("π/3 wave")));
+    QVERIFY(axis->categoriesLabels().contains(QStringLiteral("2π/3 transition")));
+    QVERIFY(axis->categoriesLabels().contains(QStringLiteral("π tripod")));
+    QVERIFY(qobject_cast<ChartView *>(panel.chartView()));
 }
 
 void TestWindow::recordsAnAnimatedGif_data()
