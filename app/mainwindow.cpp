@@ -82,6 +82,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_recordProgress->setMaximumWidth(220);
     m_recordProgress->setFormat(tr("recording %p%"));
     m_recordProgress->hide();
+    // Not in the frames of a whole-window recording (ViewExporter leaves it out).
+    m_recordProgress->setProperty("gaitlabExportHidden", true);
     statusBar()->addPermanentWidget(m_recordProgress);
     m_statusLabel = new QLabel(this);
     m_statusLabel->setObjectName(QStringLiteral("runStatus"));
@@ -446,7 +448,7 @@ void MainWindow::arrangeForSize(const QSize &size)
     } else if (!tabifiedDockWidgets(m_panelDock).isEmpty()) {
         addDockWidget(Qt::RightDockWidgetArea, m_metricsDock);
     }
-    const int side = std::clamp(int(size.width() * 0.22), 200, 320);
+    const int side = std::clamp(int(size.width() * 0.26), 200, 320);
     resizeDocks({m_panelDock}, {side}, Qt::Horizontal);
     if (!narrow)
         resizeDocks({m_metricsDock}, {side}, Qt::Horizontal);
