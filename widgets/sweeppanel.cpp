@@ -106,6 +106,7 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     m_axisIteration = ChartStyle::makeAxis(tr("median convergence iteration"));
     m_axisIteration->setRange(0.0, 20000.0);
     m_axisIteration->setLabelFormat(QStringLiteral("%d"));
+    m_axisIteration->setGridLineVisible(false); // one grid, the rate axis's
     chart->addAxis(m_axisDphi, Qt::AlignBottom);
     chart->addAxis(m_axisRate, Qt::AlignLeft);
     chart->addAxis(m_axisIteration, Qt::AlignRight);

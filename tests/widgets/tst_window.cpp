@@ -763,6 +763,13 @@ void TestWindow::sweepEstimatesAndMarksTheGaits()
     QVERIFY(axis->categoriesLabels().contains(QStringLiteral("2π/3 transition")));
     QVERIFY(axis->categoriesLabels().contains(QStringLiteral("π tripod")));
     QVERIFY(qobject_cast<ChartView *>(panel.chartView()));
+    // GAITLAB_TEST_SHOTS=DIR keeps a picture of the panel for a person to look at.
+    if (const QString dir = qEnvironmentVariable("GAITLAB_TEST_SHOTS"); !dir.isEmpty()) {
+        panel.resize(1000, 600);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        panel.grab().save(QDir(dir).filePath(QStringLiteral("sweep.png")));
+    }
 }
 
 void TestWindow::recordsAnAnimatedGif_data()
