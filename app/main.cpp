@@ -1,16 +1,25 @@
 // gaitlab: the GaitLab window.
 //   gaitlab [--method plm|snm] [--dphi VALUE] [--seed N] [--speed F] [--run]
-//   gaitlab --screenshot FILE.png [--method …] [--dphi …] [--iterations N] [--size WxH]
+//   gaitlab --screenshot FILE.png|.jpg|.svg [--method …] [--dphi …] [--iterations N] [--size WxH]
+//   gaitlab --record FILE.gif|.mp4 --seconds S [--view NAME] [--speed F] [as --screenshot]
 //   gaitlab --figures DIR [--only fig14,fig15,…] [--seed N]   (thesis figures, issue 12)
+//   any of them with the body of SPEC §12: [--legs 4|6|8] [--gait NAME] [--theta VALUE]
+//   [--fail-leg N …] [--fail-at ITERATION] [--no-adapt]
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <string>
+
+#include <unistd.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QRegularExpression>
 #include <QTimer>
 
+#include "animationrecorder.h"
 #include "atomicfile.h"
+#include "gaitspec.h"
 #include "mainwindow.h"
 #include "settings.h"
 #include "simulation.h"
@@ -25,11 +34,28 @@ int fail(const QString &message)
     return 2;
 }
 
+// Options that need no screen: without a display (and without the user choosing a platform)
+// they run on the offscreen platform instead of aborting in the xcb plugin.
+bool wantsNoScreen(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        for (const char *option :
+             {"-h", "--help", "--help-all", "-v", "--version", "--screenshot", "--record"})
+            if (arg == option || arg.startsWith(QByteArray(option) + '='))
+                return true;
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
     ThesisFigures::preferOffscreen(argc, argv);
+    if (wantsNoScreen(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+        qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("GaitLab"));
     QApplication::setApplicationName(QStringLiteral("GaitLab"));
@@ -61,7 +87,9 @@ int main(int argc, char *argv[])
                                  QStringLiteral("Start learning immediately."));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
-        QStringLiteral("Learn, render the window to FILE.png and exit."), QStringLiteral("file"));
+        QStringLiteral(
+            "Learn, render the window to FILE (.png, .jpg or .svg by its suffix) and exit."),
+        QStringLiteral("file"));
     const QCommandLineOption iterations(
         QStringLiteral("iterations"),
         QStringLiteral("Iterations to learn before the screenshot (default 20000)."),
@@ -77,8 +105,45 @@ int main(int argc, char *argv[])
     const QCommandLineOption only(QStringLiteral("only"),
                                   QStringLiteral("With --figures: only these, e.g. fig14,fig15."),
                                   QStringLiteral("figNN,..."));
-    parser.addOptions(
-        {method, dphi, seed, speed, run, screenshot, iterations, size, figures, only});
+    const QCommandLineOption record(
+        QStringLiteral("record"),
+        QStringLiteral("Learn, then record an animation to FILE (.gif, or .mp4 with ffmpeg) and "
+                       "exit."),
+        QStringLiteral("file"));
+    const QCommandLineOption seconds(
+        QStringLiteral("seconds"),
+        QStringLiteral("Length of the --record animation in seconds (default 10, at most 600), "
+                       "at --speed (default 1)."),
+        QStringLiteral("s"), QStringLiteral("10"));
+    const QCommandLineOption viewOption(
+        QStringLiteral("view"),
+        QStringLiteral("What --record shows: %1 (default hexapod).")
+            .arg(MainWindow::viewNames().join(QStringLiteral(", "))),
+        QStringLiteral("name"), QStringLiteral("hexapod"));
+    // SPEC §12: the body, the gait family and lost legs, as gaitlab-cli takes them.
+    const QCommandLineOption legs(QStringLiteral("legs"),
+                                  QStringLiteral("Legs of the body: 4, 6 (default) or 8."),
+                                  QStringLiteral("n"));
+    const QCommandLineOption gait(
+        QStringLiteral("gait"),
+        QStringLiteral("A named gait of the body (sets dphi and theta): wave, alternating; 6 legs "
+                       "tripod, transition, ripple; 4 legs trot, walk, bound."),
+        QStringLiteral("name"));
+    const QCommandLineOption theta(
+        QStringLiteral("theta"),
+        QStringLiteral("Contralateral offset in [0, 2pi), written as --dphi (default pi)."),
+        QStringLiteral("value"));
+    const QCommandLineOption failLeg(QStringLiteral("fail-leg"),
+                                     QStringLiteral("A leg that fails at --fail-at (repeatable)."),
+                                     QStringLiteral("n"));
+    const QCommandLineOption failAt(
+        QStringLiteral("fail-at"),
+        QStringLiteral("Iteration at which the --fail-leg legs fail (default 0)."),
+        QStringLiteral("n"));
+    const QCommandLineOption noAdapt(QStringLiteral("no-adapt"),
+                                     QStringLiteral("Keep the gait when legs fail."));
+    parser.addOptions({method, dphi, seed, speed, run, screenshot, iterations, size, figures, only,
+                       record, seconds, viewOption, legs, gait, theta, failLeg, failAt, noAdapt});
     // parse(), not process(): a bad command line exits 2 with one "error:" line, like the CLI.
     if (!parser.parse(QApplication::arguments()))
         return fail(parser.errorText());
@@ -87,13 +152,21 @@ int main(int argc, char *argv[])
     if (parser.isSet(QStringLiteral("version")))
         parser.showVersion();
     for (const QString &name : parser.optionNames())
-        if (parser.optionNames().count(name) > 1)
+        if (name != QStringLiteral("fail-leg") && parser.optionNames().count(name) > 1)
             return fail(QStringLiteral("--%1 is given more than once").arg(name));
     if (!parser.positionalArguments().isEmpty())
         return fail(
             QStringLiteral("unexpected argument %1").arg(parser.positionalArguments().first()));
 
-    const bool shooting = parser.isSet(screenshot) || parser.isSet(figures);
+    const bool recording = parser.isSet(record);
+    if (recording && parser.isSet(screenshot))
+        return fail(QStringLiteral("--record and --screenshot are separate runs; give one"));
+    if (!recording)
+        for (const QCommandLineOption *only : {&seconds, &viewOption})
+            if (parser.isSet(*only))
+                return fail(
+                    QStringLiteral("--%1 applies to --record only").arg(only->names().constLast()));
+    const bool shooting = parser.isSet(screenshot) || parser.isSet(figures) || recording;
     MainWindow window;
     window.setPersistent(!shooting);
     if (!shooting)
@@ -102,6 +175,74 @@ int main(int argc, char *argv[])
     Session session = window.currentSession();
     session.state.reset();
     bool changed = false;
+    // The body first: gait names and leg numbers are the body's (SPEC §12).
+    if (parser.isSet(legs)) {
+        bool ok = false;
+        const int count = parser.value(legs).toInt(&ok);
+        if (!ok || !gaitlab::LegLayout::validLegCount(count))
+            return fail(QStringLiteral("--legs '%1': %2")
+                            .arg(parser.value(legs),
+                                 QString::fromStdString(gaitlab::LegLayout::legCountRange())));
+        session.legs = gaitlab::LegLayout::symmetric(count / 2);
+        session.failedLegs.reset();
+        changed = true;
+    }
+    if (parser.isSet(gait)) {
+        if (parser.isSet(dphi) || parser.isSet(theta))
+            return fail(QStringLiteral("--gait sets dphi and theta; give it or --dphi/--theta"));
+        const std::string name = parser.value(gait).toStdString();
+        const auto named = gaitlab::findGait(session.legs, name);
+        if (!named)
+            return fail(QStringLiteral("--gait '%1' %2 the %3; its gaits: %4")
+                            .arg(parser.value(gait),
+                                 gaitlab::isGaitName(name) ? QStringLiteral("does not fit")
+                                                           : QStringLiteral("is not a gait of"),
+                                 QString::fromStdString(session.legs.bodyName()),
+                                 QString::fromStdString(gaitlab::gaitNames(session.legs))));
+        session.dphi = named->dphi;
+        session.theta = named->theta;
+        changed = true;
+    }
+    if (parser.isSet(theta)) {
+        const std::string text = parser.value(theta).toStdString();
+        const auto parsed = gaitlab::isGaitName(text) ? std::nullopt : gaitlab::parseDphi(text);
+        if (!parsed)
+            return fail(QStringLiteral("--theta '%1' is not a number or a pi fraction")
+                            .arg(parser.value(theta)));
+        if (const auto error = gaitlab::validateTheta(*parsed))
+            return fail(QString::fromStdString(*error));
+        session.theta = *parsed;
+        changed = true;
+    }
+    gaitlab::LegMask failing;
+    for (const QString &text : parser.values(failLeg)) {
+        bool ok = false;
+        const int leg = text.toInt(&ok);
+        if (!ok || leg < 1 || leg > session.legs.count())
+            return fail(QStringLiteral("--fail-leg '%1' must be a leg number 1-%2 of the %3")
+                            .arg(text)
+                            .arg(session.legs.count())
+                            .arg(QString::fromStdString(session.legs.bodyName())));
+        if (failing[std::size_t(leg - 1)])
+            return fail(QStringLiteral("--fail-leg %1 is given more than once").arg(leg));
+        failing.set(std::size_t(leg - 1));
+    }
+    if (failing.any() && failing == session.legs.all())
+        return fail(QStringLiteral("--fail-leg: at least one leg must keep working"));
+    std::int64_t failAtIteration = 0;
+    if (parser.isSet(failAt)) {
+        bool ok = false;
+        failAtIteration = parser.value(failAt).toLongLong(&ok);
+        if (!ok || failAtIteration < 0 || failAtIteration > 10'000'000'000LL)
+            return fail(QStringLiteral("--fail-at '%1' must be a whole number in [0, 1e10]")
+                            .arg(parser.value(failAt)));
+        if (failing.none())
+            return fail(QStringLiteral("--fail-at needs at least one --fail-leg"));
+    }
+    if (parser.isSet(noAdapt)) {
+        session.adapt = false;
+        changed = true;
+    }
     if (parser.isSet(method)) {
         const auto parsed = gaitlab::parseMethod(parser.value(method).toStdString());
         if (!parsed)
@@ -111,7 +252,12 @@ int main(int argc, char *argv[])
         changed = true;
     }
     if (parser.isSet(dphi)) {
-        const auto parsed = gaitlab::parseDphi(parser.value(dphi).toStdString());
+        const std::string text = parser.value(dphi).toStdString();
+        // A gait name gives the body's own dphi (an octopod's wave is pi/4).
+        const auto named = gaitlab::findGait(session.legs, text);
+        const auto parsed = named                       ? std::optional<double>(named->dphi)
+                            : gaitlab::isGaitName(text) ? std::nullopt
+                                                        : gaitlab::parseDphi(text);
         if (!parsed)
             return fail(QStringLiteral("--dphi '%1' is not a number, a pi fraction or a gait name")
                             .arg(parser.value(dphi)));
@@ -143,6 +289,8 @@ int main(int argc, char *argv[])
         if (!window.applySession(session, &error))
             return fail(error);
     }
+    if (failing.any())
+        window.simulation()->scheduleLegFailure(failing, failAtIteration);
     if (parser.isSet(speed)) {
         bool ok = false;
         const double factor = parser.value(speed).toDouble(&ok);
@@ -160,16 +308,38 @@ int main(int argc, char *argv[])
                                 .arg(only->names().constLast()));
     if (shooting) {
         const QRegularExpressionMatch match =
-            QRegularExpression(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$")).match(parser.value(size));
-        // Larger images crash Qt's painter or take gigabytes (99999x99999 is 37 GB).
+            QRegularExpression(QStringLiteral("^(\\d{1,6})x(\\d{1,6})$")).match(parser.value(size));
+        // Larger images crash Qt's painter or take gigabytes (99999x99999 is 37 GB); below
+        // the window's minimum size the window would not shrink to it.
         constexpr int kMaxSide = 8192;
-        if (!match.hasMatch() || match.captured(1).toInt() < 100 ||
-            match.captured(2).toInt() < 100 || match.captured(1).toInt() > kMaxSide ||
-            match.captured(2).toInt() > kMaxSide)
-            return fail(QStringLiteral("--size must be WxH in pixels, each from 100 to %1, e.g. "
-                                       "1600x1000; not '%2'")
-                            .arg(kMaxSide)
+        const QSize minimum = MainWindow::kMinimumSize;
+        if (!match.hasMatch())
+            return fail(QStringLiteral("--size must be WxH in pixels, e.g. 1600x1000; not '%1'")
                             .arg(parser.value(size)));
+        const int width = match.captured(1).toInt(), height = match.captured(2).toInt();
+        if (width < minimum.width() || height < minimum.height())
+            return fail(QStringLiteral("--size %1 is below the window's minimum %2x%3")
+                            .arg(parser.value(size))
+                            .arg(minimum.width())
+                            .arg(minimum.height()));
+        if (width > kMaxSide || height > kMaxSide)
+            return fail(QStringLiteral("--size %1 is above the maximum %2x%2")
+                            .arg(parser.value(size))
+                            .arg(kMaxSide));
+        bool secondsOk = false;
+        const double length = parser.value(seconds).toDouble(&secondsOk);
+        if (recording) {
+            if (!secondsOk)
+                return fail(QStringLiteral("--seconds must be a number, not '%1'")
+                                .arg(parser.value(seconds)));
+            if (const QString refusal = AnimationRecorder::check(parser.value(record), length);
+                !refusal.isEmpty())
+                return fail(refusal);
+            if (!MainWindow::viewNames().contains(parser.value(viewOption)))
+                return fail(QStringLiteral("--view must be one of %1, not '%2'")
+                                .arg(MainWindow::viewNames().join(QStringLiteral(", ")),
+                                     parser.value(viewOption)));
+        }
         bool ok = false;
         const qlonglong count = parser.value(iterations).toLongLong(&ok);
         // The range of gaitlab-cli learn (about 40 minutes at 250 ns a step).
@@ -179,10 +349,16 @@ int main(int argc, char *argv[])
                                        "'%1'")
                             .arg(parser.value(iterations)));
         // Refused before any work: a device is never replaced.
-        if (const QString refusal = AtomicFile::checkTarget(parser.value(screenshot));
+        if (const QString refusal =
+                AtomicFile::checkTarget(parser.value(recording ? record : screenshot));
             !refusal.isEmpty())
             return fail(refusal);
-        window.resize(match.captured(1).toInt(), match.captured(2).toInt());
+        if (!recording && ViewExporter::formatForPath(parser.value(screenshot)).isEmpty())
+            return fail(QStringLiteral("--screenshot %1: the format comes from the suffix, one of "
+                                       ".png, .jpg, .jpeg or .svg")
+                            .arg(parser.value(screenshot)));
+        window.arrangeForSize(QSize(width, height));
+        window.resize(width, height);
         window.show();
         QApplication::processEvents();
         for (qlonglong done = 0; done < count;) {
@@ -192,13 +368,33 @@ int main(int argc, char *argv[])
             if (count >= 10'000'000)
                 std::fprintf(stderr, "progress: %lld/%lld iterations\n", done, count);
         }
-        window.resize(match.captured(1).toInt(), match.captured(2).toInt());
+        window.resize(width, height);
         QApplication::processEvents();
         window.refreshViews();
         QApplication::processEvents();
         QString error;
-        if (!ViewExporter::savePng(&window, parser.value(screenshot), 1.0, &error))
+        if (recording) {
+            // A text progress bar on stderr, redrawn in place on a terminal.
+            const bool terminal = isatty(fileno(stderr));
+            int shown = -1;
+            const bool ok = window.recordAnimation(
+                parser.value(viewOption), parser.value(record), length, &error,
+                [terminal, &shown](int frame, int frames) {
+                    const int percent = 100 * frame / frames;
+                    if (percent == shown || (!terminal && percent % 10 != 0))
+                        return;
+                    shown = percent;
+                    const int bar = percent * 30 / 100;
+                    std::fprintf(stderr, "%srecording [%s%s] %3d%% (%d/%d frames)%s",
+                                 terminal ? "\r" : "", std::string(bar, '#').c_str(),
+                                 std::string(30 - bar, '.').c_str(), percent, frame, frames,
+                                 terminal && frame < frames ? "" : "\n");
+                });
+            if (!ok)
+                return fail(error);
+        } else if (!ViewExporter::saveImage(&window, parser.value(screenshot), 1.0, &error)) {
             return fail(error);
+        }
         if (const auto &divergence = window.simulation()->divergence())
             std::fprintf(stderr, "gaitlab: %s\n",
                          qPrintable(window.simulation()->divergenceMessage()));

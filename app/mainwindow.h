@@ -1,6 +1,10 @@
 #pragma once
 
+#include <functional>
+
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QTimer>
 
 #include "sessionfile.h"
 
@@ -18,6 +22,7 @@ class PulseChart;
 class PulsePeakChart;
 class QDockWidget;
 class QLabel;
+class QMenu;
 class QSplitter;
 class QTabWidget;
 class Simulation;
@@ -31,6 +36,9 @@ class MainWindow : public QMainWindow
     Q_OBJECT
 
 public:
+    // The smallest window (and --size) the views are laid out for.
+    static constexpr QSize kMinimumSize{640, 480};
+
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
 
@@ -57,6 +65,35 @@ public:
     // dialog that can cancel (File > Export thesis figures).
     bool exportThesisFigures(const QString &directory, const QStringList &ids = {},
                              QString *error = nullptr);
+
+    // Docks for a window of this size: below 1400 pixels wide the metrics tab with the
+    // parameters on the left, so that the views keep their width.
+    void arrangeForSize(const QSize &size);
+    // The transient status message (plain text, elided; empty when none).
+    QString statusMessage() const { return m_statusText; }
+    void showStatus(const QString &message, int timeoutMs = 0);
+    void clearStatus();
+    // Learner state or settings changed since the last save or open.
+    bool hasUnsavedChanges() const { return m_modified; }
+    QMenu *speedMenu() const { return m_speedMenu; }
+    void addRecentFile(const QString &path);
+    QStringList recentFiles() const;
+    // Saves the set-up (not the run) as a preset the Presets menu lists.
+    bool savePreset(const QString &name, QString *error = nullptr);
+    static QString userPresetFolder();
+    QString aboutHtml() const;
+    QString manualHtml() const;
+    QString shortcutsHtml() const;
+
+    // The views an animation or image can show, by the names --view takes ("hexapod",
+    // "pulses", …, "window" for the whole window); null for an unknown name.
+    QWidget *viewByName(const QString &name);
+    static QStringList viewNames();
+    // Records seconds of the named view as GIF or MP4 (by the suffix) while the run goes on;
+    // progress goes to the window's progress bar and to onProgress (if given).
+    bool recordAnimation(const QString &viewName, const QString &path, double seconds,
+                         QString *error = nullptr,
+                         const std::function<void(int, int)> &onProgress = {});
 
     // Pulls every view up to date now (the screenshot mode; normally the frame timer does).
     void refreshViews();
@@ -85,6 +122,10 @@ private:
     void exportWindowInteractively();
     void exportThesisFiguresInteractively();
     void loadPreset(const QString &resource);
+    void savePresetInteractively();
+    void updateRecentMenu();
+    void showHelpText(const QString &title, const QString &html);
+    void recordInteractively();
 
     Simulation *m_simulation = nullptr;
     LimitCycleView *m_limitCycle = nullptr;
@@ -109,6 +150,16 @@ private:
     QDockWidget *m_bodyDock = nullptr;
     BodyPanel *m_body = nullptr;
     QLabel *m_statusLabel = nullptr;
+    QLabel *m_messageLabel = nullptr;
+    QTimer m_messageTimer;
+    QElapsedTimer m_statusClock;
+    QString m_statusText;
+    QMenu *m_speedMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_presetMenu = nullptr;
+    class QProgressBar *m_recordProgress = nullptr;
+    class AnimationRecorder *m_recorder = nullptr;
+    bool m_modified = false;
     Autosave *m_autosave = nullptr;
     QString m_sessionName;
     bool m_persistent = false;

@@ -55,7 +55,7 @@ QList<QPointF> decimate(const RingBuffer<LearnerState> &trace, std::size_t first
 } // namespace
 
 PulseChart::PulseChart(QWidget *parent)
-    : QChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
+    : ChartView(ChartStyle::makeChart(tr("Output pulses p_i(t)")), parent)
 {
     QChart *chart = this->chart();
     ChartStyle::prepareView(this);
@@ -75,7 +75,7 @@ PulseChart::PulseChart(QWidget *parent)
     m_phase->setPen(ChartStyle::pen(QColor(0x20, 0x20, 0x20), 1.2, Qt::DashLine));
     chart->addSeries(m_phase);
 
-    m_axisX = ChartStyle::makeAxis(tr("t (iteration/100)"));
+    m_axisX = ChartStyle::makeAxis(tr("t (s) = iteration · dt"));
     m_axisY = ChartStyle::makeUnitAxis(QString());
     ChartStyle::attachAxes(chart, m_axisX, m_axisY);
 }
@@ -114,9 +114,10 @@ void PulseChart::refresh()
         else
             hi = mid;
     }
-    // Two points per pixel of the plot, and never fewer than 1000: the plot area is empty until
-    // the view is first shown.
-    const int maxPoints = std::max(1000, 2 * int(chart()->plotArea().width()));
+    // About a point per pixel of the plot (a minimum and a maximum every two pixels), at
+    // least 300; 1000 while the plot area is empty (until the view is first shown).
+    const double plotWidth = chart()->plotArea().width();
+    const int maxPoints = plotWidth > 0.0 ? std::max(300, int(plotWidth)) : 1000;
     for (int leg = 0; leg < legs.count(); ++leg)
         m_pulses[leg]->replace(
             decimate(trace, lo, maxPoints, [leg](const LearnerState &s) { return s.pulses[leg]; }));
@@ -135,10 +136,11 @@ void PulseChart::refresh()
     m_axisX->setRange(std::max(0.0, from), std::max(m_window, now));
     chart()->setTitle(plm ? tr("Output pulses p_i(t), training signal ŝ(t), phase p(t)")
                           : tr("Output pulses p_i(t)"));
+    finishRefresh();
 }
 
 void PulseChart::showEvent(QShowEvent *event)
 {
-    QChartView::showEvent(event);
+    ChartView::showEvent(event);
     refresh();
 }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
+
+#include <QRegularExpression>
 
 using namespace gaitlab;
 
@@ -34,13 +37,23 @@ QString divergenceAdvice(const std::string &quantity, const Settings &s)
 } // namespace
 
 void Simulation::bindView(QWidget *view, Simulation *previous, Simulation *next,
-                          const std::function<void()> &redraw)
+                          const std::function<void()> &redraw, int minIntervalMs)
 {
     if (previous)
         disconnect(previous, nullptr, view, nullptr);
     if (next) {
-        connect(next, &Simulation::stateAdvanced, view, [view, redraw] {
-            if (view->isVisible())
+        auto since = std::make_shared<QElapsedTimer>();
+        connect(next, &Simulation::stateAdvanced, view, [view, redraw, next, since, minIntervalMs] {
+            if (!view->isVisible())
+                return;
+            if (minIntervalMs > 0 && next->isRunning() && since->isValid() &&
+                since->elapsed() < minIntervalMs)
+                return;
+            since->start();
+            redraw();
+        });
+        connect(next, &Simulation::runningChanged, view, [view, redraw](bool running) {
+            if (!running && view->isVisible())
                 redraw();
         });
         connect(next, &Simulation::configurationChanged, view, redraw);
@@ -156,6 +169,8 @@ QString Simulation::configure(Method method, const LegLayout &legs, const GaitSp
         applyLegs(); // the adapted gait and the feet for the legs that are left
     }
     stateReplaced();
+    if (state)
+        probePeriod();
     if (methodChange)
         emit methodChanged(method);
     emit dphiChanged(gait.dphi);
@@ -181,6 +196,8 @@ void Simulation::reset(std::uint64_t seed)
 void Simulation::stateReplaced()
 {
     m_divergenceMessage.clear();
+    m_divergedSettings.reset();
+    m_probedPeriod = 0.0;
     m_gaitIteration = -1;
     clearHistories();
     record();
@@ -190,18 +207,31 @@ void Simulation::stateReplaced()
 
 void Simulation::setRunning(bool running)
 {
-    if (running && m_learner->divergence())
-        running = false;
+    if (running && m_learner->divergence()) {
+        const QString refusal = resumeAfterDivergence();
+        if (!refusal.isEmpty()) {
+            emit runRefused(refusal);
+            running = false;
+        }
+    }
     if (running == m_running)
         return;
     m_running = running;
     m_due = 0.0;
+    m_speedWindowSeconds = 0.0;
+    m_speedWindowDone = 0;
     if (running) {
         m_clock.start();
+        updateTimerInterval();
         m_timer.start();
+        m_achievedSpeed = m_speed;
     } else {
         m_timer.stop();
         m_achievedSpeed = 0.0;
+        if (m_redrawPending) {
+            m_redrawPending = false;
+            emit stateAdvanced();
+        }
     }
     emit runningChanged(running);
 }
@@ -214,7 +244,15 @@ void Simulation::setSpeed(double factor)
     if (factor == m_speed)
         return;
     m_speed = factor;
+    updateTimerInterval();
     emit speedChanged(factor);
+}
+
+void Simulation::updateTimerInterval()
+{
+    // One wake-up per due iteration below 0.6x (10 Hz at 0.1x), the display rate above.
+    const double perIteration = 1000.0 / (m_speed * kIterationsPerSecond);
+    m_timer.setInterval(std::clamp(int(perIteration), kFrameIntervalMs, 100));
 }
 
 std::int64_t Simulation::step(std::int64_t n)
@@ -254,11 +292,24 @@ void Simulation::frame()
     }
     if (done < wanted)
         m_due = 0.0; // behind: drop the rest instead of spiralling
-    const double achieved = elapsed > 0.0 ? done / (elapsed * kIterationsPerSecond) : 0.0;
-    m_achievedSpeed = 0.8 * m_achievedSpeed + 0.2 * achieved;
+    // Over whole seconds: at 0.1× a frame does 0 or 1 iterations, so a per-frame rate
+    // would flicker between 0× and 6×.
+    m_speedWindowSeconds += elapsed;
+    m_speedWindowDone += done;
+    if (m_speedWindowSeconds >= 1.0) {
+        m_achievedSpeed = m_speedWindowDone / (m_speedWindowSeconds * kIterationsPerSecond);
+        m_speedWindowSeconds = 0.0;
+        m_speedWindowDone = 0;
+    }
     checkDivergence();
     if (done > 0)
+        m_redrawPending = true;
+    if (m_redrawPending && (!m_sinceRedraw.isValid() ||
+                            m_sinceRedraw.elapsed() >= kRedrawIntervalMs - 2 || !m_running)) {
+        m_redrawPending = false;
+        m_sinceRedraw.start();
         emit stateAdvanced();
+    }
 }
 
 bool Simulation::advanceOne()
@@ -271,6 +322,8 @@ bool Simulation::advanceOne()
         return false;
     }
     record();
+    if (m_scheduledFailure.any() && m_learner->iteration() >= m_failAt)
+        failScheduledLegs();
     return true;
 }
 
@@ -288,8 +341,10 @@ void Simulation::recordWalk()
         else if (!m_swings[leg].isEmpty() && m_swings[leg].back().end < 0.0)
             m_swings[leg].back().end = now;
     }
-    if (world.iteration() % kCentreTrailEvery == 0)
+    if (world.iteration() % kCentreTrailEvery == 0) {
         m_centreTrail.push(world.trunkPosition());
+        m_centreTimes.push(now);
+    }
 }
 
 void Simulation::setWalking(bool walking)
@@ -312,6 +367,7 @@ void Simulation::resetWalk()
         swings.clear();
     m_wasStance.fill(true);
     m_centreTrail.clear();
+    m_centreTimes.clear();
     emit stateAdvanced();
 }
 
@@ -343,6 +399,7 @@ void Simulation::clearHistories()
         swings.clear();
     m_wasStance.fill(true);
     m_centreTrail.clear();
+    m_centreTimes.clear();
     m_trace.clear();
     m_trails.clear();
     m_slow.clear();
@@ -358,10 +415,12 @@ void Simulation::checkDivergence()
         return;
     m_divergenceMessage =
         QStringLiteral("%1 became non-finite at iteration %2; the run is paused at the last "
-                       "finite state. To continue, %3, then reset.")
-            .arg(QString::fromStdString(divergence->quantity))
+                       "finite state. To continue, %3 and press Play (it resumes from the "
+                       "last finite state), or reset.")
+            .arg(describeQuantity(QString::fromStdString(divergence->quantity)))
             .arg(divergence->iteration)
             .arg(divergenceAdvice(divergence->quantity, m_learner->settings()));
+    m_divergedSettings = m_learner->settings();
     setRunning(false);
     emit diverged(m_divergenceMessage);
 }
@@ -488,7 +547,159 @@ double Simulation::unstableSinceLoss() const
     return span > 0.0 ? (report.unstableTime - m_legLoss->unstableTimeAtLoss) / span : 0.0;
 }
 
+void Simulation::scheduleLegFailure(const LegMask &legs, std::int64_t iteration)
+{
+    m_scheduledFailure = legs;
+    m_failAt = iteration;
+    if (iteration <= m_learner->iteration())
+        failScheduledLegs();
+}
+
+void Simulation::failScheduledLegs()
+{
+    const LegMask legs = m_scheduledFailure;
+    m_scheduledFailure.reset();
+    for (int leg = 0; leg < this->legs().count(); ++leg)
+        if (legs[std::size_t(leg)])
+            setLegFailed(leg, true);
+}
+
 double Simulation::headingChangeSinceLoss() const
 {
     return m_legLoss ? m_walk.world().trunkHeading() - m_legLoss->headingAtLoss : 0.0;
+}
+
+QString Simulation::formatSpeed(double factor)
+{
+    if (!std::isfinite(factor))
+        return QStringLiteral("–");
+    if (factor < 10.0)
+        return QStringLiteral("%1×").arg(
+            QString::number(factor, 'f', 1).remove(QRegularExpression(QStringLiteral("\\.0$"))));
+    return QStringLiteral("%1×").arg(std::llround(factor));
+}
+
+double Simulation::cpgPeriod() const
+{
+    const double measured = m_learner->cpgPeriod();
+    return measured > 0.0 ? measured : m_probedPeriod;
+}
+
+double Simulation::learnedPeriod() const
+{
+    const LearnerState &s = m_learner->state();
+    if (method() == Method::Plm && s.started && s.a < 0.0)
+        return -1.0 / s.a;
+    return cpgPeriod();
+}
+
+double Simulation::recentWalkingSpeed() const
+{
+    if (m_centreTimes.size() < 2)
+        return 0.0;
+    const double period = cpgPeriod();
+    const double window = period > 0.0 ? 2.0 * period : 4.0;
+    const double now = m_centreTimes.back();
+    std::size_t first = m_centreTimes.size() - 1;
+    while (first > 0 && now - m_centreTimes.at(first - 1) <= window)
+        --first;
+    const double span = now - m_centreTimes.at(first);
+    if (span <= 0.0)
+        return 0.0;
+    const Point2 a = m_centreTrail.at(first), b = m_centreTrail.back();
+    return std::hypot(b.x - a.x, b.y - a.y) / span;
+}
+
+void Simulation::probePeriod()
+{
+    // A copy run ahead until its period detector has two cycles (at most 40 time units).
+    m_probedPeriod = 0.0;
+    if (m_learner->cpgPeriod() > 0.0 || m_learner->divergence())
+        return;
+    try {
+        Learner probe(m_learner->method(), m_learner->settings(), m_learner->legs(),
+                      m_learner->gait(), m_learner->seed());
+        if (probe.restore(m_learner->state()))
+            return;
+        const auto limit = std::int64_t(40.0 / m_learner->settings().dt) + 1;
+        for (std::int64_t i = 0; i < limit && probe.cpgPeriod() <= 0.0; i += 16)
+            if (probe.step(16) < 16)
+                break;
+        m_probedPeriod = probe.cpgPeriod();
+    } catch (const std::exception &) {
+        m_probedPeriod = 0.0;
+    }
+}
+
+QString Simulation::resumeAfterDivergence()
+{
+    if (!m_learner->divergence())
+        return {};
+    const Settings now = m_learner->settings();
+    bool changed = !m_divergedSettings;
+    for (const ParameterInfo &info : parameterTable())
+        if (m_divergedSettings && now.*info.field != (*m_divergedSettings).*info.field)
+            changed = true;
+    if (!changed)
+        return QStringLiteral("The run diverged with these settings and would diverge again: "
+                              "%1 first, or reset.")
+            .arg(divergenceAdvice(m_learner->divergence()->quantity, now));
+    // The last finite state may already hold values the new settings cannot bring back
+    // (|y| near 1e300 after dt = 0.5): resume from the newest state of the trace that the
+    // new settings carry on for 200 iterations without diverging.
+    const auto resumable = [this, &now](const LearnerState &state) -> std::unique_ptr<Learner> {
+        try {
+            auto probe = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
+                                                   m_learner->gait(), m_learner->seed());
+            if (probe->restore(state) || probe->step(200) != 200 || probe->divergence())
+                return nullptr;
+            auto learner = std::make_unique<Learner>(m_learner->method(), now, m_learner->legs(),
+                                                     m_learner->gait(), m_learner->seed());
+            return learner->restore(state) ? nullptr : std::move(learner);
+        } catch (const std::exception &) {
+            return nullptr;
+        }
+    };
+    std::unique_ptr<Learner> learner = resumable(m_learner->state());
+    std::int64_t from = m_learner->iteration();
+    for (std::size_t back = 1; !learner && back <= 64 && back * 64 <= m_trace.size(); ++back) {
+        const LearnerState &state = m_trace.at(m_trace.size() - back * 64);
+        learner = resumable(state);
+        from = state.iteration;
+    }
+    if (!learner)
+        return QStringLiteral("No state of the last %1 iterations can continue with these "
+                              "settings (the values had run away); reset to continue.")
+            .arg(m_trace.size());
+    const double period = cpgPeriod();
+    const bool rewound = from != m_learner->iteration();
+    m_learner = std::move(learner);
+    m_divergenceMessage.clear();
+    m_divergedSettings.reset();
+    m_gaitIteration = -1;
+    if (rewound) {
+        // The histories after the resumed state showed the run-away: they go.
+        clearHistories();
+        record();
+    }
+    m_probedPeriod = period;
+    emit wasReset();
+    emit configurationChanged();
+    emit resumed(
+        rewound ? QStringLiteral("Resumed from iteration %1, the last state the new "
+                                 "settings can continue.")
+                      .arg(from)
+                : QStringLiteral("Resumed from the last finite state, iteration %1.").arg(from));
+    return {};
+}
+
+QString Simulation::describeQuantity(const QString &quantity)
+{
+    // Quantities of the state whose names are also hyperparameters (Settings keys).
+    for (const ParameterInfo &info : parameterTable())
+        if (quantity == QString::fromUtf8(info.key))
+            return QStringLiteral("The state quantity %1 (the learner's value, not the "
+                                  "hyperparameter %1)")
+                .arg(quantity);
+    return QStringLiteral("The state quantity %1").arg(quantity);
 }

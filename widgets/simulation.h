@@ -63,12 +63,17 @@ public:
     // Moves a view from the simulation it showed to another (either may be null): redraw runs
     // after each frame the simulation advanced while the view is visible, so hidden views cost
     // nothing, and at once when the configuration changes.
+    // A view of slow quantities (the whole run's a(t), the peaks per cycle) passes a
+    // minimum interval: while running it redraws at most that often, and once when paused.
     static void bindView(QWidget *view, Simulation *previous, Simulation *next,
-                         const std::function<void()> &redraw);
+                         const std::function<void()> &redraw, int minIntervalMs = 0);
     static constexpr double kMinSpeed = 0.1;
     static constexpr double kMaxSpeed = 10000.0;
     static constexpr int kFrameIntervalMs = 16; // display rate, ~60 Hz
-    static constexpr int kFrameBudgetMs = 12;   // learning time per frame
+    // Views redraw at most this often while running (25 Hz), and only after a frame that
+    // advanced; at low speeds the timer wakes only when an iteration is due.
+    static constexpr int kRedrawIntervalMs = 40;
+    static constexpr int kFrameBudgetMs = 12; // learning time per frame
     static constexpr std::size_t kTraceCapacity = 8192;
     static constexpr std::size_t kTrailCapacity = 120;
     static constexpr int kTrailEvery = 10;
@@ -111,6 +116,9 @@ public:
     // statically stable gait for the legs that are left (gaitadaptation.h).
     QString setLegFailed(int leg, bool failed);
     const gaitlab::LegMask &failedLegs() const { return m_learner->failedLegs(); }
+    // Fails these legs when the learner reaches the iteration (at once if it has): the
+    // window's --fail-leg/--fail-at.
+    void scheduleLegFailure(const gaitlab::LegMask &legs, std::int64_t iteration);
     bool adapts() const { return m_adapt; }
     void setAdapting(bool adapt);
     // The last adaptation, with the robot's stability and heading when the legs changed.
@@ -148,9 +156,29 @@ public:
     void pause() { setRunning(false); }
     double speed() const { return m_speed; }
     void setSpeed(double factor);
-    // The speed the last frames reached, in units of real time (lower than speed() when the
-    // frame budget is the limit).
+    // The speed the last second reached, in units of real time (lower than speed() when the
+    // frame budget is the limit); averaged over a second so that 0.1× does not flicker.
     double achievedSpeed() const { return m_achievedSpeed; }
+    // "0.1×", "2.5×", "250×", "10000×": never an exponent.
+    static QString formatSpeed(double factor);
+
+    // The CPG period: measured on the running oscillator, or right after a session or a
+    // resume, measured on a copy run ahead from the restored state (0 while unknown).
+    double cpgPeriod() const;
+    // PLM: -1/a once phase learning started; otherwise cpgPeriod().
+    double learnedPeriod() const;
+
+    // The robot's speed over the last two CPG cycles (or 4 s), in m/s; 0 until it walked.
+    double recentWalkingSpeed() const;
+
+    // A run stopped by a divergence resumes from its last finite state once a setting changed;
+    // with the same settings it would diverge again, so this refuses and says why (empty:
+    // resumed or nothing to resume).
+    QString resumeAfterDivergence();
+    // Which state quantity a divergence names, told apart from a hyperparameter of the same
+    // name ("the state quantity eps_sig (the training pulse's vicinity), not the
+    // hyperparameter eps_sig").
+    static QString describeQuantity(const QString &quantity);
 
     // Steps n iterations now (single step, the screenshot mode, tests); returns those done.
     std::int64_t step(std::int64_t n = 1);
@@ -195,9 +223,14 @@ signals:
     void diverged(const QString &message);
     // The body, the gait or the failed legs changed.
     void bodyChanged();
+    // Play was refused (a divergence not yet fixed), with the reason.
+    void runRefused(const QString &reason);
+    // A diverged run resumed, from which iteration.
+    void resumed(const QString &message);
 
 private:
     void frame();
+    void updateTimerInterval();
     void record();
     void clearHistories();
     void checkDivergence();
@@ -207,6 +240,8 @@ private:
     // Re-targets the learner and the robot's feet for the failed legs (or back to the
     // requested gait when none is failed).
     void applyLegs();
+    void failScheduledLegs();
+    void probePeriod();
 
     std::unique_ptr<gaitlab::Learner> m_learner;
     RingBuffer<gaitlab::LearnerState> m_trace{kTraceCapacity};
@@ -224,8 +259,15 @@ private:
     gaitlab::GaitSpec m_requestedGait;
     bool m_adapt = true;
     std::optional<LegLoss> m_legLoss;
+    gaitlab::LegMask m_scheduledFailure;
+    std::int64_t m_failAt = 0;
     std::array<bool, gaitlab::kMaxLegs> m_wasStance{};
     RingBuffer<gaitlab::Point2> m_centreTrail{kCentreTrailCapacity};
+    RingBuffer<double> m_centreTimes{kCentreTrailCapacity};
+    double m_probedPeriod = 0.0;
+    std::optional<gaitlab::Settings> m_divergedSettings;
+    double m_speedWindowSeconds = 0.0;
+    std::int64_t m_speedWindowDone = 0;
     bool m_walking = true;
     mutable gaitlab::GaitMeasurement m_gait;
     mutable std::int64_t m_gaitIteration = -1;
@@ -236,5 +278,7 @@ private:
     double m_due = 0.0;
     double m_achievedSpeed = 0.0;
     bool m_running = false;
+    bool m_redrawPending = false;
+    QElapsedTimer m_sinceRedraw;
     std::uint64_t m_kicks = 0;
 };

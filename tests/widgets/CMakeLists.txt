@@ -40,3 +40,8 @@ gaitlab_widget_test(tst_thesisfigures tst_thesisfigures.cpp ${PROJECT_SOURCE_DIR
 target_link_libraries(tst_thesisfigures PRIVATE gaitlab_figures gaitlab_window)
 set_target_properties(tst_thesisfigures PROPERTIES AUTORCC ON)
 set_tests_properties(tst_thesisfigures PROPERTIES TIMEOUT 300)
+
+# Issue 11: the window at any size, honest metrics, quiet CPU, the missing features.
+gaitlab_widget_test(tst_window tst_window.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
+target_link_libraries(tst_window PRIVATE gaitlab_window)
+set_target_properties(tst_window PROPERTIES AUTORCC ON)
