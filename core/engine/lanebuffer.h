@@ -14,8 +14,8 @@ namespace gaitlab {
 // update of one step uses the values from the start of that step" is kept; commit() swaps.
 //
 // Every component row starts on a 64-byte boundary (whole cache lines, aligned vector loads),
-// and the stride is padded so that rows are not 4 KiB apart: otherwise, for N = 512, 1024, ...
-// every row of a block of lanes would fall into the same L1 set and evict the others.
+// and rows are an odd number of cache lines apart (see paddedStride()). Lanes past lanes()
+// up to the stride are padding: always 0, never stepped.
 class LaneBuffer
 {
 public:
@@ -63,10 +63,12 @@ public:
 private:
     static std::size_t paddedStride(std::size_t lanes)
     {
-        std::size_t stride = (lanes + kAlignDoubles - 1) / kAlignDoubles * kAlignDoubles;
-        if (stride >= 512 && stride % 512 == 0)
-            stride += 2 * kAlignDoubles; // rows two cache lines apart in the L1 sets
-        return stride;
+        std::size_t lines = (lanes + kAlignDoubles - 1) / kAlignDoubles;
+        // An odd number of cache lines between rows spreads a block's rows over every L1 set;
+        // an even one (N = 128, 256, 1024) piles them into a few and they evict each other.
+        if (lines > 8 && lines % 2 == 0)
+            ++lines;
+        return lines * kAlignDoubles;
     }
     static double *aligned(std::vector<double> &storage)
     {

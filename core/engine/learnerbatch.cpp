@@ -100,28 +100,42 @@ void LearnerBatch::run(std::int64_t iterations)
 namespace {
 
 // The sum of a lane's components is finite when every component is (the other way round
-// only fails on an overflow of the sum, which the exact test below then clears): one add per
-// component instead of x - x and an add. Returns whether every sum is finite.
+// only fails on an overflow of the sum, which the exact test then clears), and x - x is 0 for
+// a finite x and NaN otherwise: one add per component. Eight lanes at a time, the components
+// spread over four accumulators kept in registers so that the adds do not wait on each other.
+// Returns whether every component of lanes [begin, end) of next() is finite.
 GAITLAB_LANE_KERNEL
-bool sumComponents(const LaneBuffer &lanes, std::size_t begin, std::size_t end,
-                   double *__restrict sum)
+bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
 {
-    const std::size_t n = end - begin;
-    const double *__restrict first = lanes.next(0) + begin;
-    GAITLAB_LANE_LOOP
-    for (std::size_t i = 0; i < n; ++i)
-        sum[i] = first[i];
-    for (int c = 1; c < lanes.components(); ++c) {
-        const double *__restrict x = lanes.next(c) + begin;
-        GAITLAB_LANE_LOOP
-        for (std::size_t i = 0; i < n; ++i)
-            sum[i] += x[i];
+    const int components = lanes.components();
+    std::size_t lane = begin;
+#if defined(GAITLAB_HAS_LANE_VECTOR)
+    constexpr std::size_t kWidth = sizeof(LaneVector) / sizeof(double);
+    for (; lane + kWidth <= end; lane += kWidth) {
+        LaneVector sum[4] = {};
+        int c = 0;
+        for (; c + 4 <= components; c += 4)
+            for (int k = 0; k < 4; ++k)
+                sum[k] += *reinterpret_cast<const LaneVector *>(lanes.next(c + k) + lane);
+        for (; c < components; ++c)
+            sum[0] += *reinterpret_cast<const LaneVector *>(lanes.next(c) + lane);
+        const LaneVector total = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+        const auto finite = total - total == 0.0; // -1 in every finite element
+        long all = -1;
+        for (std::size_t i = 0; i < kWidth; ++i)
+            all &= finite[i];
+        if (all == 0)
+            return false;
     }
-    int nonFinite = 0; // x - x is 0 for a finite x and NaN otherwise
-    GAITLAB_LANE_LOOP
-    for (std::size_t i = 0; i < n; ++i)
-        nonFinite |= sum[i] - sum[i] != 0.0;
-    return nonFinite == 0;
+#endif
+    for (; lane < end; ++lane) {
+        double sum = 0.0;
+        for (int c = 0; c < components; ++c)
+            sum += lanes.next(c)[lane];
+        if (sum - sum != 0.0)
+            return false;
+    }
+    return true;
 }
 
 } // namespace
@@ -129,13 +143,10 @@ bool sumComponents(const LaneBuffer &lanes, std::size_t begin, std::size_t end,
 // Checks the block while it is still in L1.
 void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
 {
-    const std::size_t n = end - begin;
-    alignas(64) double sum[kBlockLanes];
-    if (sumComponents(m_lanes, begin, end, sum))
+    if (allFinite(m_lanes, begin, end))
         return;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t lane = begin + i;
-        if (std::isfinite(sum[i]) || m_divergence[lane])
+    for (std::size_t lane = begin; lane < end; ++lane) {
+        if (m_divergence[lane])
             continue;
         for (int c = 0; c < m_lanes.components(); ++c) {
             if (!std::isfinite(m_lanes.next(c)[lane])) {
@@ -144,7 +155,7 @@ void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
             }
         }
         if (!m_divergence[lane])
-            continue; // the sum overflowed, every component is finite
+            continue; // every component is finite
         m_lanes.holdLane(lane);
         ++m_divergedCount;
     }

@@ -28,3 +28,11 @@
 #else
 #define GAITLAB_LANE_INLINE inline
 #endif
+
+// Eight lanes in one value (GCC/Clang vector extension): one AVX-512 register, or four SSE2
+// registers in the baseline build. Its arithmetic is element-wise IEEE, so the bits do not
+// depend on the instruction set.
+#if defined(__GNUC__)
+typedef double LaneVector __attribute__((vector_size(64), aligned(8)));
+#define GAITLAB_HAS_LANE_VECTOR 1
+#endif
