@@ -8,24 +8,29 @@
 
 namespace gaitlab {
 
-// The state of N learner instances as structure of arrays: component c of lane i lives at
-// c * stride() + i, so a loop over lanes reads contiguous memory and vectorises. Double
-// buffered: a step reads only cur() and writes every component of next(), which is how "every
-// update of one step uses the values from the start of that step" is kept; commit() swaps.
+// The state of N learner instances as structure of arrays, block-major: lanes are grouped in
+// blocks of kBlockLanes, and a block holds one row of kBlockLanes values per component, so
+// component c of lane i lives at (i / kBlockLanes) * blockSize() + c * kBlockLanes +
+// i % kBlockLanes. A loop over the lanes of a block reads contiguous memory and vectorises,
+// its rows are a compile-time stride apart (one base register, constant offsets), and the
+// block's state is one contiguous piece of memory whatever N is: no two rows of a block
+// compete for the same L1 sets, which rows N doubles apart did for N = 256, 1024.
 //
-// Every component row starts on a 64-byte boundary (whole cache lines, aligned vector loads),
-// and rows are an odd number of cache lines apart (see paddedStride()). Lanes past lanes()
-// up to the stride are padding: always 0, never stepped.
+// Double buffered: a step reads only cur() and writes every component of next(), which is how
+// "every update of one step uses the values from the start of that step" is kept; commit()
+// swaps. Lanes past lanes() in the last block are padding: always 0, never stepped.
 class LaneBuffer
 {
 public:
+    static constexpr std::size_t kBlockLanes = 64;
     static constexpr std::size_t kAlignDoubles = 8; // 64 bytes
 
     LaneBuffer() = default;
     LaneBuffer(int components, std::size_t lanes)
-        : m_components(components), m_lanes(lanes), m_stride(paddedStride(lanes)),
-          m_curStorage(static_cast<std::size_t>(components) * m_stride + kAlignDoubles, 0.0),
-          m_nextStorage(static_cast<std::size_t>(components) * m_stride + kAlignDoubles, 0.0),
+        : m_components(components), m_lanes(lanes),
+          m_blockSize(static_cast<std::size_t>(components) * kBlockLanes),
+          m_curStorage(blocks(lanes) * m_blockSize + kAlignDoubles, 0.0),
+          m_nextStorage(blocks(lanes) * m_blockSize + kAlignDoubles, 0.0),
           m_cur(aligned(m_curStorage)), m_next(aligned(m_nextStorage))
     {}
     // The row pointers point into the storage; copies would share them.
@@ -36,15 +41,18 @@ public:
 
     int components() const { return m_components; }
     std::size_t lanes() const { return m_lanes; }
-    std::size_t stride() const { return m_stride; }
+    // Doubles from one component's row to the next within a block.
+    static constexpr std::size_t stride() { return kBlockLanes; }
+    std::size_t blockSize() const { return m_blockSize; }
 
-    const double *cur(int c) const { return m_cur + static_cast<std::size_t>(c) * m_stride; }
-    double *cur(int c) { return m_cur + static_cast<std::size_t>(c) * m_stride; }
-    double *next(int c) { return m_next + static_cast<std::size_t>(c) * m_stride; }
-    const double *next(int c) const { return m_next + static_cast<std::size_t>(c) * m_stride; }
+    // Component c of `lane`; the lanes after it up to the end of its block follow it.
+    const double *cur(int c, std::size_t lane) const { return m_cur + offset(c, lane); }
+    double *cur(int c, std::size_t lane) { return m_cur + offset(c, lane); }
+    double *next(int c, std::size_t lane) { return m_next + offset(c, lane); }
+    const double *next(int c, std::size_t lane) const { return m_next + offset(c, lane); }
 
-    double &at(int c, std::size_t lane) { return cur(c)[lane]; }
-    double at(int c, std::size_t lane) const { return cur(c)[lane]; }
+    double &at(int c, std::size_t lane) { return *cur(c, lane); }
+    double at(int c, std::size_t lane) const { return *cur(c, lane); }
 
     void commit()
     {
@@ -57,18 +65,15 @@ public:
     void holdLane(std::size_t lane)
     {
         for (int c = 0; c < m_components; ++c)
-            next(c)[lane] = cur(c)[lane];
+            *next(c, lane) = *cur(c, lane);
     }
 
 private:
-    static std::size_t paddedStride(std::size_t lanes)
+    static std::size_t blocks(std::size_t lanes) { return (lanes + kBlockLanes - 1) / kBlockLanes; }
+    std::size_t offset(int c, std::size_t lane) const
     {
-        std::size_t lines = (lanes + kAlignDoubles - 1) / kAlignDoubles;
-        // An odd number of cache lines between rows spreads a block's rows over every L1 set;
-        // an even one (N = 128, 256, 1024) piles them into a few and they evict each other.
-        if (lines > 8 && lines % 2 == 0)
-            ++lines;
-        return lines * kAlignDoubles;
+        return lane / kBlockLanes * m_blockSize + static_cast<std::size_t>(c) * kBlockLanes +
+               lane % kBlockLanes;
     }
     static double *aligned(std::vector<double> &storage)
     {
@@ -79,7 +84,7 @@ private:
 
     int m_components = 0;
     std::size_t m_lanes = 0;
-    std::size_t m_stride = 0;
+    std::size_t m_blockSize = 0;
     std::vector<double> m_curStorage;
     std::vector<double> m_nextStorage;
     double *m_cur = nullptr;

@@ -85,8 +85,8 @@ void LearnerBatch::stepCpg(std::size_t begin, std::size_t end)
     const double *cur[kCpgDim];
     double *next[kCpgDim];
     for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k) + begin;
-        next[k] = m_lanes.next(kY + k) + begin;
+        cur[k] = m_lanes.cur(kY + k, begin);
+        next[k] = m_lanes.next(kY + k, begin);
     }
     matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
 }
@@ -116,9 +116,9 @@ bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
         int c = 0;
         for (; c + 4 <= components; c += 4)
             for (int k = 0; k < 4; ++k)
-                sum[k] += *reinterpret_cast<const LaneVector *>(lanes.next(c + k) + lane);
+                sum[k] += *reinterpret_cast<const LaneVector *>(lanes.next(c + k, lane));
         for (; c < components; ++c)
-            sum[0] += *reinterpret_cast<const LaneVector *>(lanes.next(c) + lane);
+            sum[0] += *reinterpret_cast<const LaneVector *>(lanes.next(c, lane));
         const LaneVector total = (sum[0] + sum[1]) + (sum[2] + sum[3]);
         const auto finite = total - total == 0.0; // -1 in every finite element
         long all = -1;
@@ -131,7 +131,7 @@ bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
     for (; lane < end; ++lane) {
         double sum = 0.0;
         for (int c = 0; c < components; ++c)
-            sum += lanes.next(c)[lane];
+            sum += *lanes.next(c, lane);
         if (sum - sum != 0.0)
             return false;
     }
@@ -149,7 +149,7 @@ void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
         if (m_divergence[lane])
             continue;
         for (int c = 0; c < m_lanes.components(); ++c) {
-            if (!std::isfinite(m_lanes.next(c)[lane])) {
+            if (!std::isfinite(*m_lanes.next(c, lane))) {
                 m_divergence[lane] = Divergence{componentName(c), m_iteration};
                 break;
             }

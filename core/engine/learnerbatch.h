@@ -24,7 +24,7 @@ class LearnerBatch
 public:
     // Lanes are stepped in blocks of this many, every kernel in turn, so that a block's
     // state stays in L1 for any N. A multiple of the alignment keeps vector loads aligned.
-    static constexpr std::size_t kBlockLanes = 64;
+    static constexpr std::size_t kBlockLanes = LaneBuffer::kBlockLanes;
 
     virtual ~LearnerBatch() = default;
 

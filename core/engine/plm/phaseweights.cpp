@@ -66,16 +66,16 @@ void stepPhaseWeights(LaneBuffer &lanes, const PlmComponents &c, const PhaseCoup
     const double lambda = settings.contralateral;
     for (int leg = 0; leg < legCount; ++leg) {
         const PhaseCoupling &coupling = couplings[leg];
-        const double *m = lanes.cur(c.m + leg) + begin;
-        double *next = lanes.next(c.m + leg) + begin;
+        const double *m = lanes.cur(c.m + leg, begin);
+        double *next = lanes.next(c.m + leg, begin);
         if (coupling.frozen || (coupling.twin < 0 && coupling.neighbour < 0)) {
             for (std::size_t i = 0; i < n; ++i)
                 next[i] = m[i];
             continue;
         }
-        const double *twin = coupling.twin >= 0 ? lanes.cur(c.m + coupling.twin) + begin : m;
+        const double *twin = coupling.twin >= 0 ? lanes.cur(c.m + coupling.twin, begin) : m;
         const double *neighbour =
-            coupling.neighbour >= 0 ? lanes.cur(c.m + coupling.neighbour) + begin : m;
+            coupling.neighbour >= 0 ? lanes.cur(c.m + coupling.neighbour, begin) : m;
         if (coupling.twin >= 0 && coupling.neighbour >= 0)
             stepLeg<true, true>(m, twin, neighbour, next, n, rate, lambda, coupling.shift,
                                 coupling.offset);

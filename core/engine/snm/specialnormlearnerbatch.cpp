@@ -83,18 +83,18 @@ void SpecialNormLearnerBatch::stepWeights(std::size_t begin, std::size_t end)
         const int i = m_pairs[pair].i;
         const int j = m_pairs[pair].j;
         const double target = m_pairs[pair].target;
-        const double *__restrict wi0 = m_lanes.cur(wComponent(i, 0)) + begin;
-        const double *__restrict wi1 = m_lanes.cur(wComponent(i, 1)) + begin;
-        const double *__restrict wi2 = m_lanes.cur(wComponent(i, 2)) + begin;
-        const double *__restrict wi3 = m_lanes.cur(wComponent(i, 3)) + begin;
+        const double *__restrict wi0 = m_lanes.cur(wComponent(i, 0), begin);
+        const double *__restrict wi1 = m_lanes.cur(wComponent(i, 1), begin);
+        const double *__restrict wi2 = m_lanes.cur(wComponent(i, 2), begin);
+        const double *__restrict wi3 = m_lanes.cur(wComponent(i, 3), begin);
         double *__restrict fi0 = force[i][0];
         double *__restrict fi1 = force[i][1];
         double *__restrict fi2 = force[i][2];
         double *__restrict fi3 = force[i][3];
-        const double *__restrict wj0 = m_lanes.cur(wComponent(j, 0)) + begin;
-        const double *__restrict wj1 = m_lanes.cur(wComponent(j, 1)) + begin;
-        const double *__restrict wj2 = m_lanes.cur(wComponent(j, 2)) + begin;
-        const double *__restrict wj3 = m_lanes.cur(wComponent(j, 3)) + begin;
+        const double *__restrict wj0 = m_lanes.cur(wComponent(j, 0), begin);
+        const double *__restrict wj1 = m_lanes.cur(wComponent(j, 1), begin);
+        const double *__restrict wj2 = m_lanes.cur(wComponent(j, 2), begin);
+        const double *__restrict wj3 = m_lanes.cur(wComponent(j, 3), begin);
         double *__restrict fj0 = force[j][0];
         double *__restrict fj1 = force[j][1];
         double *__restrict fj2 = force[j][2];
@@ -126,30 +126,30 @@ void SpecialNormLearnerBatch::stepWeights(std::size_t begin, std::size_t end)
     }
 
     // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
-    const double *__restrict y0 = m_lanes.cur(kY + 0) + begin;
-    const double *__restrict y1 = m_lanes.cur(kY + 1) + begin;
-    const double *__restrict y2 = m_lanes.cur(kY + 2) + begin;
-    const double *__restrict y3 = m_lanes.cur(kY + 3) + begin;
+    const double *__restrict y0 = m_lanes.cur(kY + 0, begin);
+    const double *__restrict y1 = m_lanes.cur(kY + 1, begin);
+    const double *__restrict y2 = m_lanes.cur(kY + 2, begin);
+    const double *__restrict y3 = m_lanes.cur(kY + 3, begin);
     const VicinityParameters vicinity = VicinityParameters::from(m_settings);
     for (int leg = 0; leg < legCount; ++leg) {
         if (m_failed[leg]) { // frozen: w_i and eps_i stay
             for (int c = 0; c < kCpgDim + 1; ++c) {
                 const int component = c < kCpgDim ? wComponent(leg, c) : epsComponent(leg);
                 for (std::size_t l = 0; l < n; ++l)
-                    m_lanes.next(component)[begin + l] = m_lanes.cur(component)[begin + l];
+                    *m_lanes.next(component, begin + l) = *m_lanes.cur(component, begin + l);
             }
             continue;
         }
-        const double *__restrict w0 = m_lanes.cur(wComponent(leg, 0)) + begin;
-        const double *__restrict w1 = m_lanes.cur(wComponent(leg, 1)) + begin;
-        const double *__restrict w2 = m_lanes.cur(wComponent(leg, 2)) + begin;
-        const double *__restrict w3 = m_lanes.cur(wComponent(leg, 3)) + begin;
-        const double *__restrict eps = m_lanes.cur(epsComponent(leg)) + begin;
-        double *__restrict wn0 = m_lanes.next(wComponent(leg, 0)) + begin;
-        double *__restrict wn1 = m_lanes.next(wComponent(leg, 1)) + begin;
-        double *__restrict wn2 = m_lanes.next(wComponent(leg, 2)) + begin;
-        double *__restrict wn3 = m_lanes.next(wComponent(leg, 3)) + begin;
-        double *__restrict epsNext = m_lanes.next(epsComponent(leg)) + begin;
+        const double *__restrict w0 = m_lanes.cur(wComponent(leg, 0), begin);
+        const double *__restrict w1 = m_lanes.cur(wComponent(leg, 1), begin);
+        const double *__restrict w2 = m_lanes.cur(wComponent(leg, 2), begin);
+        const double *__restrict w3 = m_lanes.cur(wComponent(leg, 3), begin);
+        const double *__restrict eps = m_lanes.cur(epsComponent(leg), begin);
+        double *__restrict wn0 = m_lanes.next(wComponent(leg, 0), begin);
+        double *__restrict wn1 = m_lanes.next(wComponent(leg, 1), begin);
+        double *__restrict wn2 = m_lanes.next(wComponent(leg, 2), begin);
+        double *__restrict wn3 = m_lanes.next(wComponent(leg, 3), begin);
+        double *__restrict epsNext = m_lanes.next(epsComponent(leg), begin);
         const double *__restrict f0 = force[leg][0];
         const double *__restrict f1 = force[leg][1];
         const double *__restrict f2 = force[leg][2];
