@@ -20,13 +20,16 @@ add_library(gaitlab_core STATIC
     body/gaitspec.cpp body/gaitspec.h
     body/leglayout.cpp body/leglayout.h
     engine/batchrunner.cpp engine/batchrunner.h
+    engine/blockrows.h
+    engine/kernelpath.cpp engine/kernelpath.h
     engine/lanebuffer.h
     engine/learnerbatch.cpp engine/learnerbatch.h
-    engine/plm/cycleweights.cpp
+    engine/plm/cycleweights.h
     engine/plm/phaseestimator.h
     engine/plm/phaselearnerbatch.cpp engine/plm/phaselearnerbatch.h
-    engine/plm/phaseweights.cpp
-    engine/plm/trainingsignal.cpp
+    engine/plm/phaseweights.h
+    engine/plm/plmkernel.cpp engine/plm/plmkernel.h
+    engine/plm/trainingsignal.h
     engine/snm/specialnormlearnerbatch.cpp engine/snm/specialnormlearnerbatch.h
     readout/gaitprobe.cpp readout/gaitprobe.h
     readout/gaitreadout.cpp readout/gaitreadout.h

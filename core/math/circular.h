@@ -9,9 +9,13 @@
 
 namespace gaitlab {
 
+// x < lo ? lo : (x > hi ? hi : x), written as min then max so that each select is one
+// min/max instruction: hi < x ? hi : x is exactly minpd(hi, x) and t < lo ? lo : t is
+// maxpd(lo, t), with NaN (the second operand) and signed zeros passed through as before.
 inline double clip(double x, double lo, double hi)
 {
-    return x < lo ? lo : (x > hi ? hi : x);
+    const double t = hi < x ? hi : x;
+    return t < lo ? lo : t;
 }
 
 // Eq. 24.

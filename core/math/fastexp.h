@@ -8,12 +8,15 @@
 #include <cstdint>
 #include <cstring>
 
+#include "lanekernel.h"
+
 namespace gaitlab {
 
 inline double deterministicExp(double x)
 {
     // exp underflows to subnormals below -708; the learners only need "essentially zero".
-    x = x < -700.0 ? -700.0 : (x > 700.0 ? 700.0 : x);
+    x = 700.0 < x ? 700.0 : x; // clip(x, -700, 700) as single min and max (see clip())
+    x = x < -700.0 ? -700.0 : x;
     constexpr double log2e = 1.4426950408889634074;
     constexpr double ln2Hi = 6.93147180369123816490e-01;
     constexpr double ln2Lo = 1.90821492927058770002e-10;
@@ -42,6 +45,56 @@ inline double deterministicExp(double x)
     double scale;
     std::memcpy(&scale, &scaleBits, sizeof scale);
     return p * scale;
+}
+
+// deterministicExp of K values, each step taken for all of them before the next: one exp is a
+// chain of ~14 dependent operations of ~4-6 cycles each, and K independent chains side by side
+// keep the floating-point units busy where one chain would leave them waiting. Each value goes
+// through exactly the operations of deterministicExp, so the bits are the same.
+namespace detail {
+// One Horner step of every chain: p = p r + c.
+template <int K>
+GAITLAB_LANE_INLINE void hornerSteps(double (&p)[K], const double (&r)[K], double c)
+{
+    unrolled<K>([&](auto j) GAITLAB_UNROLLED { p[j] = p[j] * r[j] + c; });
+}
+} // namespace detail
+
+template <int K> GAITLAB_LANE_INLINE void deterministicExps(double (&x)[K])
+{
+    constexpr double log2e = 1.4426950408889634074;
+    constexpr double ln2Hi = 6.93147180369123816490e-01;
+    constexpr double ln2Lo = 1.90821492927058770002e-10;
+    constexpr double shifter = 6755399441055744.0;
+    double kShifted[K], r[K], p[K];
+    unrolled<K>([&](auto j) GAITLAB_UNROLLED {
+        double v = 700.0 < x[j] ? 700.0 : x[j];
+        v = v < -700.0 ? -700.0 : v;
+        kShifted[j] = v * log2e + shifter;
+        const double k = kShifted[j] - shifter;
+        r[j] = (v - k * ln2Hi) - k * ln2Lo;
+        p[j] = 1.0 / 479001600.0;
+    });
+    detail::hornerSteps(p, r, 1.0 / 39916800.0);
+    detail::hornerSteps(p, r, 1.0 / 3628800.0);
+    detail::hornerSteps(p, r, 1.0 / 362880.0);
+    detail::hornerSteps(p, r, 1.0 / 40320.0);
+    detail::hornerSteps(p, r, 1.0 / 5040.0);
+    detail::hornerSteps(p, r, 1.0 / 720.0);
+    detail::hornerSteps(p, r, 1.0 / 120.0);
+    detail::hornerSteps(p, r, 1.0 / 24.0);
+    detail::hornerSteps(p, r, 1.0 / 6.0);
+    detail::hornerSteps(p, r, 0.5);
+    detail::hornerSteps(p, r, 1.0);
+    detail::hornerSteps(p, r, 1.0);
+    unrolled<K>([&](auto j) GAITLAB_UNROLLED {
+        std::uint64_t bits;
+        std::memcpy(&bits, &kShifted[j], sizeof bits);
+        const std::uint64_t scaleBits = (bits + 1023u) << 52;
+        double scale;
+        std::memcpy(&scale, &scaleBits, sizeof scale);
+        x[j] = p[j] * scale;
+    });
 }
 
 } // namespace gaitlab

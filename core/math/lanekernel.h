@@ -1,5 +1,8 @@
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
 // Put before a loop over lanes: its iterations are independent (each reads lanes of cur()
 // or block-local arrays and writes the same lane of next()). GCC does not trust __restrict on
 // local pointers and gives up on loops with more streams than its alias-check limit.
@@ -21,6 +24,15 @@
 #define GAITLAB_LANE_KERNEL
 #endif
 
+// Put before the x86-64-v4 (AVX-512) and x86-64-v3 (AVX2) builds of a fused kernel; the
+// caller picks one at run time (core/engine/kernelpath.h), so the program still runs on a CPU
+// without them.
+#if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define GAITLAB_TARGET_PATHS 1
+#define GAITLAB_TARGET_AVX512 __attribute__((target("arch=x86-64-v4")))
+#define GAITLAB_TARGET_AVX2 __attribute__((target("arch=x86-64-v3")))
+#endif
+
 // Put before a helper that a GAITLAB_LANE_KERNEL calls per lane block: inlined into each
 // clone, it is compiled for that clone's instruction set.
 #if defined(__GNUC__)
@@ -36,3 +48,28 @@
 typedef double LaneVector __attribute__((vector_size(64), aligned(8)));
 #define GAITLAB_HAS_LANE_VECTOR 1
 #endif
+
+// unrolled<K>(f) calls f(0), f(1), ..., f(K - 1), each index a compile-time constant: the loops
+// over legs and vector components inside a loop over lanes, written out before the optimiser
+// runs, so the lane loop is one straight body the vectoriser takes (GCC gives up on a lane loop
+// with inner loops, and unrolls them only after it tried). Give the lambda GAITLAB_UNROLLED.
+#if defined(__GNUC__)
+#define GAITLAB_UNROLLED __attribute__((always_inline))
+#else
+#define GAITLAB_UNROLLED
+#endif
+
+namespace gaitlab {
+namespace detail {
+template <typename F, int... I>
+GAITLAB_LANE_INLINE void unrolledCalls(F &f, std::integer_sequence<int, I...>)
+{
+    (f(std::integral_constant<int, I>{}), ...);
+}
+} // namespace detail
+
+template <int K, typename F> GAITLAB_LANE_INLINE void unrolled(F &&f)
+{
+    detail::unrolledCalls(f, std::make_integer_sequence<int, K>{});
+}
+} // namespace gaitlab

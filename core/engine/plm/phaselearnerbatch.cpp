@@ -5,6 +5,7 @@
 
 #include "circular.h"
 #include "fastexp.h"
+#include "plmkernel.h"
 #include "seededrandom.h"
 #include "vicinity.h"
 
@@ -15,21 +16,6 @@ double estimatedPhase(double p)
     const double x = kTwoPi * (1.0 - p);
     // A finite but huge p (a session file may hold one) overflows x and would wrap to NaN.
     return std::isfinite(x) ? wrapTwoPi(x) : kTwoPi * ((1.0 - p) - std::floor(1.0 - p));
-}
-
-PlmComponents::PlmComponents(const LegLayout &legs)
-{
-    m = LearnerBatch::sharedComponents(legs);
-    wSig = m + legs.count();
-    epsSig = wSig + kCpgDim;
-    p = epsSig + 1;
-    a = p + 1;
-    started = a + 1;
-    resets = started + 1;
-    s = resets + 1;
-    sPrev = s + 1;
-    sPrev2 = sPrev + 1;
-    count = sPrev2 + 1;
 }
 
 PhaseCouplings phaseCouplings(const LegLayout &legs, const GaitSpec &gait, const LegMask &failed)
@@ -86,11 +72,9 @@ void PhaseLearnerBatch::parametersChanged()
 
 void PhaseLearnerBatch::computeNext(std::size_t begin, std::size_t end)
 {
-    const PlmComponents &c = m_components;
     stepCpg(begin, end); // first: the training signal reads the new y
-    stepCycleWeights(m_lanes, c, m_failed, m_legs.count(), m_settings, begin, end);
-    stepPhaseWeights(m_lanes, c, m_couplings, m_legs.count(), m_settings, begin, end);
-    stepTrainingSignal(m_lanes, c, m_settings, time(), begin, end);
+    const PlmStepInput input{&m_settings, &m_couplings, m_failed, time()};
+    plmBlockKernel(m_legs.pairs(), kernelPath())(input, BlockRows(m_lanes, begin), end - begin);
 }
 
 void PhaseLearnerBatch::initialiseLane(std::size_t lane, SeededRandom &random)

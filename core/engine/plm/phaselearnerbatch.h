@@ -11,7 +11,12 @@ namespace gaitlab {
 // leg count, so they are computed once per body.
 struct PlmComponents
 {
-    explicit PlmComponents(const LegLayout &legs);
+    constexpr explicit PlmComponents(int legCount)
+        : m(kCpgDim + legCount * kCpgDim), wSig(m + legCount), epsSig(wSig + kCpgDim),
+          p(epsSig + 1), a(p + 1), started(a + 1), resets(started + 1), s(resets + 1), sPrev(s + 1),
+          sPrev2(sPrev + 1), count(sPrev2 + 1)
+    {}
+    explicit PlmComponents(const LegLayout &legs) : PlmComponents(legs.count()) {}
 
     int m;       // m_i, one per leg
     int wSig;    // w_sig, kCpgDim rows
@@ -42,10 +47,12 @@ using PhaseCouplings = std::array<PhaseCoupling, kMaxLegs>;
 
 PhaseCouplings phaseCouplings(const LegLayout &legs, const GaitSpec &gait, const LegMask &failed);
 
-// The phase-learning method (PLM, thesis §3.2) in three parts, each its own kernel:
-//  - the weights within the phase m_i (phaseweights.cpp, Eq. 30-38),
-//  - the training signal w_sig with the phase learner p(t), a (trainingsignal.cpp, Eq. 39-48),
-//  - the weights on the limit cycle w_i (cycleweights.cpp, Eq. 49-50).
+// The phase-learning method (PLM, thesis §3.2) in three parts, one fused kernel
+// (plmkernel.cpp):
+//  - the weights within the phase m_i (phaseweights.h, Eq. 30-38),
+//  - the training signal w_sig with the phase learner p(t), a (trainingsignal.h,
+//    phaseestimator.h, Eq. 39-48),
+//  - the weights on the limit cycle w_i (cycleweights.h, Eq. 49-50).
 class PhaseLearnerBatch : public LearnerBatch
 {
 public:
@@ -70,15 +77,6 @@ private:
     PlmComponents m_components;
     PhaseCouplings m_couplings{};
 };
-
-// The three PLM kernels. Each reads lanes [begin, end) of lanes.cur() and writes its own
-// components of those lanes of next().
-void stepPhaseWeights(LaneBuffer &lanes, const PlmComponents &c, const PhaseCouplings &couplings,
-                      int legCount, const Settings &settings, std::size_t begin, std::size_t end);
-void stepTrainingSignal(LaneBuffer &lanes, const PlmComponents &c, const Settings &settings,
-                        double time, std::size_t begin, std::size_t end);
-void stepCycleWeights(LaneBuffer &lanes, const PlmComponents &c, const LegMask &frozen,
-                      int legCount, const Settings &settings, std::size_t begin, std::size_t end);
 
 // Training-signal helpers shared by the kernel and the state readout.
 inline double signalGate(double s, const Settings &settings)

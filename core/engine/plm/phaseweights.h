@@ -1,0 +1,55 @@
+#pragma once
+
+// PLM weights within the phase (Eq. 30-38, SPEC §12): along each side's chain a leg keeps a
+// signed offset of +-dphi per rank from its neighbour towards the hub, and each leg is pushed
+// away from its contralateral twin's phase + (theta - pi). For six legs and theta = pi this is
+// exactly the thesis: front and hind keep +-dphi from the middle leg, twins are repelled
+// towards pi. Per lane; the fused kernel (plmkernel.cpp) calls these for every leg.
+
+#include <cmath>
+
+#include "circular.h"
+#include "lanekernel.h"
+
+namespace gaitlab {
+
+// wrapTwoPi without fmod, so the loop vectorises; the argument is within a few turns.
+GAITLAB_LANE_INLINE double wrapPhase(double x)
+{
+    double r = x - kTwoPi * std::floor(x * (1.0 / kTwoPi));
+    return r >= kTwoPi ? r - kTwoPi : (r < 0.0 ? r + kTwoPi : r);
+}
+
+// d against the twin: g(m - m_twin - shift), shift = +-(theta - pi). The twin's d is the
+// negated argument, so |d| and with it the repulsion gate are the same for both legs of a pair.
+GAITLAB_LANE_INLINE double twinDifference(double m, double twin, double shift)
+{
+    return circularDifference(m - twin - shift);
+}
+// 1 - clip(|d / pi|, 0, 1): the repulsion from the twin (the c_k of Eq. 30-38).
+GAITLAB_LANE_INLINE double repulsionGate(double d)
+{
+    return 1.0 - clip(std::fabs(d / kPi), 0.0, 1.0);
+}
+
+// d along the chain: g(m - m_neighbour) - offset (d_fm, d_hm of Eq. 30-38).
+GAITLAB_LANE_INLINE double chainDifference(double m, double neighbour, double offset)
+{
+    return circularDifference(m - neighbour) - offset;
+}
+// clip(|d / pi|, 0, 1): the offset term's gate (c_fm, c_hm).
+GAITLAB_LANE_INLINE double offsetGate(double d)
+{
+    return clip(std::fabs(d / kPi), 0.0, 1.0);
+}
+
+// m' = lambda d_twin c_twin - d_chain c_chain, then one Euler step mod 2 pi. A leg without a
+// twin term gets lambda = 0 and one without a chain term (the hub) its own m as neighbour with
+// offset 0, so that term is a zero: the thesis's "change = -d c" or "change = lambda d c" then
+// differ at most in the sign of a zero change, which m + rate * change and the wrap absorb.
+GAITLAB_LANE_INLINE double phaseWeightStep(double m, double twinTerm, double chainTerm, double rate)
+{
+    return wrapPhase(m + rate * (twinTerm - chainTerm));
+}
+
+} // namespace gaitlab
