@@ -30,6 +30,7 @@ add_library(gaitlab_core STATIC
     engine/plm/phaseweights.h
     engine/plm/plmkernel.cpp engine/plm/plmkernel.h
     engine/plm/trainingsignal.h
+    engine/snm/snmkernel.cpp engine/snm/snmkernel.h
     engine/snm/specialnormlearnerbatch.cpp engine/snm/specialnormlearnerbatch.h
     readout/gaitprobe.cpp readout/gaitprobe.h
     readout/gaitreadout.cpp readout/gaitreadout.h

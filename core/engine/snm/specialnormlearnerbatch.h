@@ -3,6 +3,7 @@
 #include <array>
 
 #include "learnerbatch.h"
+#include "snmkernel.h"
 #include "specialnorm.h"
 
 namespace gaitlab {
@@ -29,24 +30,14 @@ protected:
     void parametersChanged() override;
 
 private:
-    void stepWeights(std::size_t begin, std::size_t end);
-
     // eps_i follows the shared components, one per leg.
     int epsComponent(int leg) const { return sharedComponents(m_legs) + leg; }
 
     SpecialNorm m_norm;
     Settings m_normSettings; // the CPG settings m_norm was fitted for
     bool m_normValid = false;
-    // The pairs (i, j), i < j, of working legs in the order (0,1), (0,2), ..., and their target
-    // distance D_ij = d(|phi_i - phi_j|).
-    struct Pair
-    {
-        int i, j;
-        double target;
-    };
-    std::array<Pair, kMaxPairs> m_pairs{};
-    int m_pairCount = 0;
-    double m_share = 0.0; // 1 / the number of working legs
+    // G, the working legs, their pairs' D_ij and the share for the fused kernel.
+    SnmStepInput m_input{};
 };
 
 } // namespace gaitlab
