@@ -21,6 +21,7 @@ add_library(gaitlab_core STATIC
     body/leglayout.cpp body/leglayout.h
     engine/batchrunner.cpp engine/batchrunner.h
     engine/blockrows.h
+    engine/finitecheck.cpp engine/finitecheck.h
     engine/kernelpath.cpp engine/kernelpath.h
     engine/lanebuffer.h
     engine/learnerbatch.cpp engine/learnerbatch.h

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fastexp.h"
+#include "finitecheck.h"
 #include "matsuoka.h"
 #include "phaselearnerbatch.h"
 #include "seededrandom.h"
@@ -96,49 +97,6 @@ void LearnerBatch::run(std::int64_t iterations)
     for (std::int64_t i = 0; i < iterations; ++i)
         step();
 }
-
-namespace {
-
-// The sum of a lane's components is finite when every component is (the other way round
-// only fails on an overflow of the sum, which the exact test then clears), and x - x is 0 for
-// a finite x and NaN otherwise: one add per component. Eight lanes at a time, the components
-// spread over four accumulators kept in registers so that the adds do not wait on each other.
-// Returns whether every component of lanes [begin, end) of next() is finite.
-GAITLAB_LANE_KERNEL
-bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
-{
-    const int components = lanes.components();
-    std::size_t lane = begin;
-#if defined(GAITLAB_HAS_LANE_VECTOR)
-    constexpr std::size_t kWidth = sizeof(LaneVector) / sizeof(double);
-    for (; lane + kWidth <= end; lane += kWidth) {
-        LaneVector sum[4] = {};
-        int c = 0;
-        for (; c + 4 <= components; c += 4)
-            for (int k = 0; k < 4; ++k)
-                sum[k] += *reinterpret_cast<const LaneVector *>(lanes.next(c + k, lane));
-        for (; c < components; ++c)
-            sum[0] += *reinterpret_cast<const LaneVector *>(lanes.next(c, lane));
-        const LaneVector total = (sum[0] + sum[1]) + (sum[2] + sum[3]);
-        const auto finite = total - total == 0.0; // -1 in every finite element
-        long all = -1;
-        for (std::size_t i = 0; i < kWidth; ++i)
-            all &= finite[i];
-        if (all == 0)
-            return false;
-    }
-#endif
-    for (; lane < end; ++lane) {
-        double sum = 0.0;
-        for (int c = 0; c < components; ++c)
-            sum += *lanes.next(c, lane);
-        if (sum - sum != 0.0)
-            return false;
-    }
-    return true;
-}
-
-} // namespace
 
 // Checks the block while it is still in L1.
 void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
