@@ -14,7 +14,7 @@ namespace gaitlab {
 class SpecialNormLearnerBatch : public LearnerBatch
 {
 public:
-    static constexpr int kMaxPairs = kMaxLegs * (kMaxLegs - 1) / 2;
+    static constexpr int kMaxPairs = SnmStepInput::kMaxPairs;
 
     SpecialNormLearnerBatch(std::size_t instances, const Settings &settings, const LegLayout &legs,
                             const GaitSpec &gait);
