@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fastexp.h"
+#include "finitecheck.h"
 #include "matsuoka.h"
 #include "phaselearnerbatch.h"
 #include "seededrandom.h"
@@ -85,8 +86,8 @@ void LearnerBatch::stepCpg(std::size_t begin, std::size_t end)
     const double *cur[kCpgDim];
     double *next[kCpgDim];
     for (int k = 0; k < kCpgDim; ++k) {
-        cur[k] = m_lanes.cur(kY + k) + begin;
-        next[k] = m_lanes.next(kY + k) + begin;
+        cur[k] = m_lanes.cur(kY + k, begin);
+        next[k] = m_lanes.next(kY + k, begin);
     }
     matsuokaStepLanes(cur, next, end - begin, MatsuokaParameters::from(m_settings), m_settings.dt);
 }
@@ -97,54 +98,22 @@ void LearnerBatch::run(std::int64_t iterations)
         step();
 }
 
-namespace {
-
-// The sum of a lane's components is finite when every component is (the other way round
-// only fails on an overflow of the sum, which the exact test below then clears): one add per
-// component instead of x - x and an add. Returns whether every sum is finite.
-GAITLAB_LANE_KERNEL
-bool sumComponents(const LaneBuffer &lanes, std::size_t begin, std::size_t end,
-                   double *__restrict sum)
-{
-    const std::size_t n = end - begin;
-    const double *__restrict first = lanes.next(0) + begin;
-    GAITLAB_LANE_LOOP
-    for (std::size_t i = 0; i < n; ++i)
-        sum[i] = first[i];
-    for (int c = 1; c < lanes.components(); ++c) {
-        const double *__restrict x = lanes.next(c) + begin;
-        GAITLAB_LANE_LOOP
-        for (std::size_t i = 0; i < n; ++i)
-            sum[i] += x[i];
-    }
-    int nonFinite = 0; // x - x is 0 for a finite x and NaN otherwise
-    GAITLAB_LANE_LOOP
-    for (std::size_t i = 0; i < n; ++i)
-        nonFinite |= sum[i] - sum[i] != 0.0;
-    return nonFinite == 0;
-}
-
-} // namespace
-
 // Checks the block while it is still in L1.
 void LearnerBatch::checkFinite(std::size_t begin, std::size_t end)
 {
-    const std::size_t n = end - begin;
-    alignas(64) double sum[kBlockLanes];
-    if (sumComponents(m_lanes, begin, end, sum))
+    if (allFinite(m_lanes, begin, end))
         return;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t lane = begin + i;
-        if (std::isfinite(sum[i]) || m_divergence[lane])
+    for (std::size_t lane = begin; lane < end; ++lane) {
+        if (m_divergence[lane])
             continue;
         for (int c = 0; c < m_lanes.components(); ++c) {
-            if (!std::isfinite(m_lanes.next(c)[lane])) {
+            if (!std::isfinite(*m_lanes.next(c, lane))) {
                 m_divergence[lane] = Divergence{componentName(c), m_iteration};
                 break;
             }
         }
         if (!m_divergence[lane])
-            continue; // the sum overflowed, every component is finite
+            continue; // every component is finite
         m_lanes.holdLane(lane);
         ++m_divergedCount;
     }
