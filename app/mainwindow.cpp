@@ -39,6 +39,7 @@
 #include "autosave.h"
 #include "bodypanel.h"
 #include "gaitdiagram.h"
+#include "gaitplanepicker.h"
 #include "hexapodview.h"
 #include "limitcycleview.h"
 #include "messagebanner.h"
@@ -225,7 +226,7 @@ void MainWindow::buildViews()
     m_tabs->addTab(live, tr("Live"));
     m_sweep = new SweepPanel;
     m_sweep->setObjectName(QStringLiteral("sweep"));
-    m_tabs->addTab(m_sweep, tr("Δφ sweep"));
+    m_tabs->addTab(m_sweep, tr("Gait sweep"));
     // A sweep starts from the method and hyperparameters of the live learner.
     connect(m_tabs, &QTabWidget::currentChanged, this, [this](int index) {
         if (m_tabs->widget(index) != m_sweep || m_sweep->isRunning())
@@ -233,7 +234,16 @@ void MainWindow::buildViews()
         gaitlab::SweepSpec spec = m_sweep->spec();
         spec.method = m_simulation->method();
         spec.settings = m_simulation->settings();
+        // The live body and its θ (SPEC §12); "sweep θ" maps the whole plane instead.
+        spec.legs = m_simulation->legs();
+        spec.thetas = {m_simulation->requestedGait().theta};
         m_sweep->setSpec(spec);
+    });
+    // A map of the gait plane becomes the picture behind the gait-plane picker.
+    connect(m_sweep, &SweepPanel::finished, this, [this](bool cancelled) {
+        if (!cancelled && m_body && m_sweep->isTwoDimensional() &&
+            m_sweep->spec().legs == m_simulation->legs())
+            m_body->gaitPlane()->setSweep(m_sweep->summaries());
     });
     setCentralWidget(m_tabs);
 }

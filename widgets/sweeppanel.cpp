@@ -1,5 +1,7 @@
 #include "sweeppanel.h"
 
+#include "sweepheatmap.h"
+
 #include <algorithm>
 #include <chrono>
 #include <thread>
@@ -7,6 +9,7 @@
 #include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -19,6 +22,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
 
@@ -61,6 +65,26 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
                                 "convergence iteration"));
     m_threads =
         makeCount(1, 256, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    // θ (SPEC §12): fixed at the window's unless swept; [0, 2π) so 2π itself is not offered.
+    const auto makeTheta = [](double value) {
+        auto *box = new QDoubleSpinBox;
+        box->setDecimals(6);
+        box->setRange(0.0, 6.283185);
+        box->setSingleStep(0.1);
+        box->setSuffix(QStringLiteral(" rad"));
+        box->setValue(value);
+        return box;
+    };
+    m_sweepTheta = new QCheckBox(tr("sweep θ"));
+    m_sweepTheta->setToolTip(tr("Map the gait plane: every Δφ with every θ (the left side's "
+                                "offset from its right twin); off: θ is the window's"));
+    m_thetaFrom = makeTheta(0.0);
+    m_thetaTo = makeTheta(5.8);
+    m_thetaStep = makeTheta(kPi / 6.0);
+    m_quantity = new QComboBox;
+    m_quantity->addItem(tr("success rate"), int(SweepHeatMap::Quantity::Success));
+    m_quantity->addItem(tr("mirrored rate"), int(SweepHeatMap::Quantity::Mirrored));
+    m_quantity->addItem(tr("median convergence"), int(SweepHeatMap::Quantity::Convergence));
 
     m_run = new QPushButton(tr("Run sweep"));
     m_cancel = new QPushButton(tr("Cancel"));
@@ -149,6 +173,11 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     ChartStyle::prepareView(m_chartView);
     m_chartView->setMinimumSize(360, 240);
     ViewExporter::attach(m_chartView, QStringLiteral("sweep"));
+    m_heatMap = new SweepHeatMap;
+    ViewExporter::attach(m_heatMap, QStringLiteral("gait-plane-sweep"));
+    m_pages = new QStackedWidget;
+    m_pages->addWidget(m_chartView);
+    m_pages->addWidget(m_heatMap);
 
     auto *form = new QFormLayout;
     form->addRow(tr("Method"), m_method);
@@ -159,6 +188,15 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     dphiRow->addWidget(new QLabel(tr("step")));
     dphiRow->addWidget(m_dphiStep);
     form->addRow(tr("Δφ"), dphiRow);
+    auto *thetaRow = new QHBoxLayout;
+    thetaRow->addWidget(m_sweepTheta);
+    thetaRow->addWidget(m_thetaFrom);
+    thetaRow->addWidget(new QLabel(tr("to")));
+    thetaRow->addWidget(m_thetaTo);
+    thetaRow->addWidget(new QLabel(tr("step")));
+    thetaRow->addWidget(m_thetaStep);
+    form->addRow(tr("θ"), thetaRow);
+    form->addRow(tr("Map"), m_quantity);
     auto *seedRow = new QHBoxLayout;
     seedRow->addWidget(m_seedFrom);
     seedRow->addWidget(new QLabel(tr("to")));
@@ -175,7 +213,7 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
     layout->addLayout(form);
     layout->addLayout(buttons);
     layout->addWidget(m_status);
-    layout->addWidget(m_chartView, 1);
+    layout->addWidget(m_pages, 1);
 
     for (QDoubleSpinBox *box : {m_dphiFrom, m_dphiTo, m_dphiStep})
         connect(box, &QDoubleSpinBox::valueChanged, this, [this]() {
@@ -184,6 +222,19 @@ SweepPanel::SweepPanel(QWidget *parent) : QWidget(parent)
         });
     for (QSpinBox *box : {m_seedFrom, m_seedTo, m_iterations, m_threads})
         connect(box, &QSpinBox::valueChanged, this, &SweepPanel::showEstimate);
+    for (QDoubleSpinBox *box : {m_thetaFrom, m_thetaTo, m_thetaStep})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &SweepPanel::showEstimate);
+    const auto thetaEnabled = [this](bool on) {
+        for (QWidget *w : {static_cast<QWidget *>(m_thetaFrom), static_cast<QWidget *>(m_thetaTo),
+                           static_cast<QWidget *>(m_thetaStep)})
+            w->setEnabled(on);
+        showEstimate();
+    };
+    connect(m_sweepTheta, &QCheckBox::toggled, this, thetaEnabled);
+    thetaEnabled(false);
+    connect(m_quantity, &QComboBox::activated, this, [this](int index) {
+        m_heatMap->setQuantity(SweepHeatMap::Quantity(m_quantity->itemData(index).toInt()));
+    });
     showEstimate();
     connect(m_run, &QPushButton::clicked, this, &SweepPanel::start);
     connect(m_cancel, &QPushButton::clicked, this, &SweepPanel::cancel);
@@ -211,7 +262,28 @@ SweepSpec SweepPanel::spec() const
     spec.iterations = m_iterations->value();
     spec.checkEvery = m_checkEvery->value();
     spec.threads = m_threads->value();
+    if (m_sweepTheta->isChecked()) {
+        spec.thetas =
+            GaitSweep::dphiValues(m_thetaFrom->value(), m_thetaTo->value(), m_thetaStep->value());
+        for (double &theta : spec.thetas)
+            theta = std::min(theta, std::nextafter(kTwoPi, 0.0));
+    }
     return spec;
+}
+
+bool SweepPanel::isTwoDimensional() const
+{
+    for (const SweepSummary &s : m_summaries)
+        if (s.theta != m_summaries.front().theta)
+            return true;
+    return false;
+}
+
+void SweepPanel::setBody(const LegLayout &legs, double theta)
+{
+    m_base.legs = legs;
+    m_base.thetas = {theta};
+    showEstimate();
 }
 
 void SweepPanel::setSpec(const SweepSpec &spec)
@@ -241,12 +313,16 @@ void SweepPanel::start()
         m_status->setText(tr("No Δφ values: TO must not be below FROM."));
         return;
     }
+    if (sweepSpec.thetas.empty()) {
+        m_status->setText(tr("No θ values: TO must not be below FROM."));
+        return;
+    }
     m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
     m_progress->setValue(0);
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
-    m_status->setText(tr("Sweeping %1 Δφ values × %2 seeds, %3…")
-                          .arg(sweepSpec.dphis.size())
+    m_status->setText(tr("Sweeping %1 gaits × %2 seeds, %3…")
+                          .arg(sweepSpec.dphis.size() * sweepSpec.thetas.size())
                           .arg(sweepSpec.seedTo - sweepSpec.seedFrom + 1)
                           .arg(formatDuration(estimateSeconds(sweepSpec))));
     m_clock.start();
@@ -338,6 +414,11 @@ void SweepPanel::onFinished(std::vector<SweepRow> rows, bool cancelled, double s
 
 void SweepPanel::plot()
 {
+    const bool plane = isTwoDimensional();
+    m_pages->setCurrentWidget(plane ? static_cast<QWidget *>(m_heatMap) : m_chartView);
+    m_heatMap->setSummaries(plane ? m_summaries : std::vector<SweepSummary>{}, spec().iterations);
+    if (plane)
+        return;
     QList<QPointF> rate, mirrored, convergence;
     double lo = kPi, hi = 0.0;
     std::int64_t latest = 0;
@@ -364,17 +445,20 @@ void SweepPanel::plot()
 
 bool SweepPanel::savePng(const QString &path, double scale, QString *error) const
 {
-    return ViewExporter::savePng(m_chartView, path, scale, error);
+    return ViewExporter::savePng(
+        isTwoDimensional() ? static_cast<QWidget *>(m_heatMap) : m_chartView, path, scale, error);
 }
 
 bool SweepPanel::saveSvg(const QString &path, QString *error) const
 {
-    return ViewExporter::saveSvg(m_chartView, path, error);
+    return ViewExporter::saveSvg(
+        isTwoDimensional() ? static_cast<QWidget *>(m_heatMap) : m_chartView, path, error);
 }
 
 double SweepPanel::estimateSeconds(const SweepSpec &spec)
 {
-    const double instances = double(spec.dphis.size()) * double(spec.seedTo - spec.seedFrom + 1);
+    const double instances = double(spec.dphis.size()) * double(spec.thetas.size()) *
+                             double(spec.seedTo - spec.seedFrom + 1);
     const double threads = std::clamp<double>(spec.threads, 1.0, std::max(1.0, instances));
     return instances * double(spec.iterations) * kSecondsPerInstanceIteration / threads;
 }
@@ -393,8 +477,12 @@ QString SweepPanel::formatDuration(double seconds)
 QString SweepPanel::estimate() const
 {
     const SweepSpec current = spec();
-    return tr("%1 Δφ values × %2 seeds × %3 iterations on %4 threads: %5.")
-        .arg(current.dphis.size())
+    const QString gaits =
+        current.thetas.size() > 1
+            ? tr("%1 Δφ × %2 θ values").arg(current.dphis.size()).arg(current.thetas.size())
+            : tr("%1 Δφ values").arg(current.dphis.size());
+    return tr("%1 × %2 seeds × %3 iterations on %4 threads: %5.")
+        .arg(gaits)
         .arg(current.seedTo - current.seedFrom + 1)
         .arg(current.iterations)
         .arg(current.threads)

@@ -12,7 +12,10 @@
 #include "gaitsweep.h"
 
 class QChartView;
+class QCheckBox;
 class QComboBox;
+class QStackedWidget;
+class SweepHeatMap;
 class QDoubleSpinBox;
 class QLabel;
 class QLineSeries;
@@ -24,7 +27,9 @@ class QValueAxis;
 
 // Δφ sweep: learns every (Δφ, seed) of a range off the GUI thread (GaitSweep on a
 // std::thread, cancellable) and plots the success rate and the median convergence iteration
-// against Δφ. The chart exports as PNG or SVG like the other views.
+// against Δφ. With θ swept too it maps the whole gait plane (SPEC §12) as a heat map of the
+// success rate, the mirrored rate or the convergence. The chart exports as PNG or SVG like the
+// other views.
 class SweepPanel : public QWidget
 {
     Q_OBJECT
@@ -42,6 +47,12 @@ public:
     const std::vector<gaitlab::SweepSummary> &summaries() const { return m_summaries; }
 
     QChartView *chartView() const { return m_chartView; }
+    SweepHeatMap *heatMap() const { return m_heatMap; }
+    QCheckBox *thetaSweepBox() const { return m_sweepTheta; }
+    // Whether the last result covers more than one θ (then the heat map shows it).
+    bool isTwoDimensional() const;
+    // The body the sweep learns with, and the θ of a 1-D sweep (the window's).
+    void setBody(const gaitlab::LegLayout &legs, double theta);
     QLineSeries *successSeries() const { return m_success; }
     QLineSeries *mirroredSeries() const { return m_mirrored; }
     QLineSeries *convergenceSeries() const { return m_convergence; }
@@ -89,6 +100,13 @@ private:
     QSpinBox *m_iterations = nullptr;
     QSpinBox *m_checkEvery = nullptr;
     QSpinBox *m_threads = nullptr;
+    QCheckBox *m_sweepTheta = nullptr;
+    QDoubleSpinBox *m_thetaFrom = nullptr;
+    QDoubleSpinBox *m_thetaTo = nullptr;
+    QDoubleSpinBox *m_thetaStep = nullptr;
+    QComboBox *m_quantity = nullptr;
+    QStackedWidget *m_pages = nullptr;
+    SweepHeatMap *m_heatMap = nullptr;
     QPushButton *m_run = nullptr;
     QPushButton *m_cancel = nullptr;
     QProgressBar *m_progress = nullptr;

@@ -12,6 +12,7 @@
 #include "sessionfile.h"
 #include "simulation.h"
 #include "sweepheatmap.h"
+#include "sweeppanel.h"
 #include "widgettesting.h"
 
 using namespace gaitlab;
@@ -39,6 +40,7 @@ private slots:
     void panelFollowsTheBodyAndBreaksLegs();
     void heatMapPaintsEachGaitsCell_data();
     void heatMapPaintsEachGaitsCell();
+    void sweepPanelMapsTheGaitPlane();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -396,6 +398,42 @@ void TestBodies::heatMapPaintsEachGaitsCell()
     if (quantity == int(SweepHeatMap::Quantity::Convergence))
         QCOMPARE(SweepHeatMap::cellValue(sweep[1], SweepHeatMap::Quantity::Convergence, 4000),
                  -1.0); // never converged: the grey of "never"
+}
+
+void TestBodies::sweepPanelMapsTheGaitPlane()
+{
+    SweepPanel panel;
+    SweepSpec spec;
+    spec.dphis = {kPi / 2.0, kPi};
+    spec.seedFrom = 1;
+    spec.seedTo = 2;
+    spec.iterations = 300;
+    spec.checkEvery = 100;
+    spec.threads = 2;
+    panel.setSpec(spec);
+    panel.setBody(LegLayout::symmetric(2), kPi);
+    QCOMPARE(panel.spec().legs.count(), 4);
+    QCOMPARE(panel.spec().thetas.size(), std::size_t(1)); // 1-D: the window's theta
+    panel.thetaSweepBox()->setChecked(true);
+    const std::size_t thetas = panel.spec().thetas.size();
+    QVERIFY(thetas > 1);
+    for (double theta : panel.spec().thetas)
+        QVERIFY(!validateTheta(theta));
+    QVERIFY(panel.estimate().contains(QStringLiteral("θ values")));
+    QSignalSpy finished(&panel, &SweepPanel::finished);
+    panel.start();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), false);
+    QVERIFY(panel.isTwoDimensional());
+    QCOMPARE(panel.summaries().size(), 2 * thetas);
+    QCOMPARE(panel.heatMap()->summaries().size(), 2 * thetas);
+    QCOMPARE(panel.rows().size(), 2 * thetas * 2);
+    // Back to one theta: the chart again.
+    panel.thetaSweepBox()->setChecked(false);
+    panel.start();
+    QVERIFY(finished.wait(60000));
+    QVERIFY(!panel.isTwoDimensional());
+    QVERIFY(panel.heatMap()->summaries().empty());
 }
 
 QTEST_MAIN(TestBodies)
