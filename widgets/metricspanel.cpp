@@ -202,6 +202,12 @@ void MetricsPanel::refresh()
     if (m_shownLegs != sim.legs())
         showLegs(sim.legs());
     for (int leg = 0; leg < m_shownLegs.count(); ++leg) {
+        if (gait.failed[std::size_t(leg)]) { // a lost leg has no phase (SPEC §12)
+            m_legs->item(leg, 1)->setText(tr("failed"));
+            for (int column = 2; column < 5; ++column)
+                m_legs->item(leg, column)->setText(QStringLiteral("–"));
+            continue;
+        }
         m_legs->item(leg, 1)->setText(gait.valid ? number(gait.phase[leg], 3)
                                                  : QStringLiteral("–"));
         m_legs->item(leg, 2)->setText(number(gait.target[leg], 3));

@@ -1,5 +1,7 @@
 #include "parameterpanel.h"
 
+#include "gaitspec.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -111,9 +113,26 @@ QWidget *ParameterPanel::buildLearnerGroup()
     auto *buttons = new QHBoxLayout;
     for (const auto &gait : gaits) {
         auto *button = new QPushButton(tr(gait.name), group);
-        button->setToolTip(tr("Δφ = %1 rad").arg(gait.dphi, 0, 'f', 4));
+        button->setToolTip(tr("Δφ = %1 rad (other bodies: their own wave and alternating "
+                              "gait)")
+                               .arg(gait.dphi, 0, 'f', 4));
         const double dphi = gait.dphi;
-        connect(button, &QPushButton::clicked, this, [this, dphi] { applyDphi(dphi); });
+        const QString name = QString::fromLatin1(gait.name).toLower();
+        connect(button, &QPushButton::clicked, this, [this, dphi, name] {
+            // The body's own gait of that name: an octopod's wave is pi/4, a quadruped's
+            // alternating gait its trot; the transition is the hexapod's.
+            if (m_simulation && m_simulation->legs() != LegLayout::hexapod()) {
+                const auto named =
+                    findGait(m_simulation->legs(),
+                             name == QStringLiteral("tripod") ? "alternating" : name.toStdString());
+                if (named) {
+                    m_simulation->setGait(*named);
+                    syncDphi(m_simulation->requestedGait().dphi);
+                    return;
+                }
+            }
+            applyDphi(dphi);
+        });
         buttons->addWidget(button);
     }
     grid->addLayout(buttons, 3, 0, 1, 4);

@@ -5,10 +5,12 @@
 #include <QTest>
 
 #include <QCheckBox>
+#include <QTableWidget>
 
 #include "bodypanel.h"
 #include "gaitplanepicker.h"
 #include "hexapodview.h"
+#include "metricspanel.h"
 #include "sessionfile.h"
 #include "simulation.h"
 #include "sweepheatmap.h"
@@ -41,6 +43,7 @@ private slots:
     void heatMapPaintsEachGaitsCell_data();
     void heatMapPaintsEachGaitsCell();
     void sweepPanelMapsTheGaitPlane();
+    void metricsSayWhichLegFailed();
 };
 
 void TestBodies::bodyChangeStartsAFreshLearnerAndRobot_data()
@@ -434,6 +437,21 @@ void TestBodies::sweepPanelMapsTheGaitPlane()
     QVERIFY(finished.wait(60000));
     QVERIFY(!panel.isTwoDimensional());
     QVERIFY(panel.heatMap()->summaries().empty());
+}
+
+void TestBodies::metricsSayWhichLegFailed()
+{
+    Simulation sim;
+    QVERIFY(sim.setBody(LegLayout::symmetric(4)).isEmpty());
+    QVERIFY(sim.setLegFailed(4, true).isEmpty());
+    sim.step(3000);
+    MetricsPanel metrics;
+    metrics.setSimulation(&sim);
+    metrics.refresh();
+    QTableWidget *table = metrics.legTable();
+    QVERIFY(!table->isRowHidden(7)); // eight rows for the octopod
+    QCOMPARE(table->item(4, 1)->text(), QStringLiteral("failed"));
+    QVERIFY(table->item(5, 1)->text() != QStringLiteral("failed"));
 }
 
 QTEST_MAIN(TestBodies)
