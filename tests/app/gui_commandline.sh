@@ -23,6 +23,21 @@ expect_refused --screenshot "$work/s.png" --size 46341x46341
 expect_refused --screenshot "$work/s.png" --size 8193x600
 expect_refused --screenshot "$work/s.png" --iterations 10000000001
 [ ! -e "$work/s.png" ] || fail "a refused screenshot wrote a file"
+# SPEC §12: the window takes the body, the gait family and lost legs as gaitlab-cli does.
+expect_refused --screenshot "$work/s.png" --legs 5
+expect_refused --screenshot "$work/s.png" --legs 6 --gait bound
+expect_refused --screenshot "$work/s.png" --gait tripod --dphi 1
+expect_refused --screenshot "$work/s.png" --theta 7
+expect_refused --screenshot "$work/s.png" --fail-leg 7
+expect_refused --screenshot "$work/s.png" --fail-leg 2 --fail-leg 2
+expect_refused --screenshot "$work/s.png" --legs 4 --fail-leg 1 --fail-leg 2 --fail-leg 3 \
+    --fail-leg 4
+expect_refused --screenshot "$work/s.png" --fail-at 100
+[ ! -e "$work/s.png" ] || fail "a refused body wrote a file"
+"$cli" --screenshot "$work/octopod.png" --legs 8 --gait wave --fail-leg 5 --fail-at 1000 \
+    --iterations 2000 --size 1024x700 >"$work/out" 2>"$work/err" ||
+    fail "octopod screenshot: $(cat "$work/err")"
+[ -s "$work/octopod.png" ] || fail "octopod screenshot missing"
 
 mkfifo "$work/fifo"
 expect_refused --screenshot "$work/fifo" --iterations 0 --size 640x480
