@@ -121,21 +121,7 @@ void GaitPlanePicker::paintEvent(QPaintEvent *)
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(plot);
     painter.setPen(QColor(0x33, 0x33, 0x33));
-    const QStringList xTicks{QStringLiteral("0"), QStringLiteral("π/4"), QStringLiteral("π/2"),
-                             QStringLiteral("3π/4"), QStringLiteral("π")};
-    for (int i = 0; i < xTicks.size(); ++i) {
-        const double x = plot.left() + i / 4.0 * plot.width();
-        painter.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 3));
-        painter.drawText(QRectF(x - 20, plot.bottom() + 3, 40, 14), Qt::AlignCenter, xTicks[i]);
-    }
-    const QStringList yTicks{QStringLiteral("0"), QStringLiteral("π/2"), QStringLiteral("π"),
-                             QStringLiteral("3π/2"), QStringLiteral("2π")};
-    for (int i = 0; i < yTicks.size(); ++i) {
-        const double y = plot.bottom() - i / 4.0 * plot.height();
-        painter.drawLine(QPointF(plot.left() - 3, y), QPointF(plot.left(), y));
-        painter.drawText(QRectF(0, y - 7, kLeft - 6, 14), Qt::AlignRight | Qt::AlignVCenter,
-                         yTicks[i]);
-    }
+    SweepHeatMap::paintPlaneTicks(painter, plot, kLeft);
     painter.drawText(QRectF(plot.left(), height() - 14, plot.width(), 14), Qt::AlignCenter,
                      tr("Δφ"));
     painter.drawText(QRectF(4, 2, kLeft + 60, 16), Qt::AlignLeft | Qt::AlignVCenter,

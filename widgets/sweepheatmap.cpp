@@ -114,6 +114,25 @@ void SweepHeatMap::paintCells(QPainter &painter, const QRectF &plot,
     painter.restore();
 }
 
+void SweepHeatMap::paintPlaneTicks(QPainter &painter, const QRectF &plot, double left)
+{
+    const QStringList xTicks{QStringLiteral("0"), QStringLiteral("π/4"), QStringLiteral("π/2"),
+                             QStringLiteral("3π/4"), QStringLiteral("π")};
+    for (int i = 0; i < xTicks.size(); ++i) {
+        const double x = plot.left() + i / 4.0 * plot.width();
+        painter.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 3));
+        painter.drawText(QRectF(x - 20, plot.bottom() + 3, 40, 14), Qt::AlignCenter, xTicks[i]);
+    }
+    const QStringList yTicks{QStringLiteral("0"), QStringLiteral("π/2"), QStringLiteral("π"),
+                             QStringLiteral("3π/2"), QStringLiteral("2π")};
+    for (int i = 0; i < yTicks.size(); ++i) {
+        const double y = plot.bottom() - i / 4.0 * plot.height();
+        painter.drawLine(QPointF(plot.left() - 3, y), QPointF(plot.left(), y));
+        painter.drawText(QRectF(0, y - 7, left - 6, 14), Qt::AlignRight | Qt::AlignVCenter,
+                         yTicks[i]);
+    }
+}
+
 void SweepHeatMap::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
@@ -127,21 +146,7 @@ void SweepHeatMap::paintEvent(QPaintEvent *)
     painter.setPen(QPen(QColor(0x88, 0x88, 0x88), 1.0));
     painter.drawRect(plot);
     painter.setPen(QColor(0x33, 0x33, 0x33));
-    const QStringList xTicks{QStringLiteral("0"), QStringLiteral("π/4"), QStringLiteral("π/2"),
-                             QStringLiteral("3π/4"), QStringLiteral("π")};
-    for (int i = 0; i < xTicks.size(); ++i) {
-        const double x = plot.left() + i / 4.0 * plot.width();
-        painter.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 3));
-        painter.drawText(QRectF(x - 20, plot.bottom() + 3, 40, 14), Qt::AlignCenter, xTicks[i]);
-    }
-    const QStringList yTicks{QStringLiteral("0"), QStringLiteral("π/2"), QStringLiteral("π"),
-                             QStringLiteral("3π/2"), QStringLiteral("2π")};
-    for (int i = 0; i < yTicks.size(); ++i) {
-        const double y = plot.bottom() - i / 4.0 * plot.height();
-        painter.drawLine(QPointF(plot.left() - 3, y), QPointF(plot.left(), y));
-        painter.drawText(QRectF(0, y - 7, kLeft - 6, 14), Qt::AlignRight | Qt::AlignVCenter,
-                         yTicks[i]);
-    }
+    SweepHeatMap::paintPlaneTicks(painter, plot, kLeft);
     painter.drawText(QRectF(plot.left(), height() - 16, plot.width(), 14), Qt::AlignCenter,
                      tr("Δφ"));
     const QString title = m_quantity == Quantity::Success    ? tr("success rate")

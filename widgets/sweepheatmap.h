@@ -45,6 +45,10 @@ public:
                            const std::function<QPointF(double dphi, double theta)> &position,
                            const std::function<QColor(const gaitlab::SweepSummary &)> &color);
 
+    // The gait plane's ticks in fractions of pi (Δφ in [0, π] below, θ in [0, 2π] left of
+    // plot, labels right-aligned in the margin of width left), in the painter's pen.
+    static void paintPlaneTicks(QPainter &painter, const QRectF &plot, double left);
+
     QSize sizeHint() const override { return {420, 320}; }
     QSize minimumSizeHint() const override { return {200, 160}; }
 
