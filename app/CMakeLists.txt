@@ -1,5 +1,7 @@
-# The command-line parser is a library of its own so that tests and the fuzzer reach it.
+# The command-line parser is a library of its own so that tests and the fuzzer reach it; the
+# window parses its body options (bodyoptions) with it too.
 add_library(gaitlab_cliparse STATIC
+    bodyoptions.cpp bodyoptions.h
     cliarguments.cpp cliarguments.h
     clihelp.cpp clihelp.h
 )
@@ -37,6 +39,7 @@ if(GAITLAB_BUILD_GUI)
     set_target_properties(gaitlab PROPERTIES AUTORCC ON WIN32_EXECUTABLE ON MACOSX_BUNDLE OFF)
     target_compile_definitions(gaitlab PRIVATE PROJECT_VERSION="${PROJECT_VERSION}"
                                                GAITLAB_APP_ID="${GAITLAB_APP_ID}")
-    target_link_libraries(gaitlab PRIVATE gaitlab_window gaitlab_widgets gaitlab_core Qt6::Widgets)
+    target_link_libraries(gaitlab PRIVATE gaitlab_window gaitlab_widgets gaitlab_cliparse gaitlab_core
+                                          Qt6::Widgets)
     install(TARGETS gaitlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -1,4 +1,5 @@
 #include "cliarguments.h"
+#include "bodyoptions.h"
 #include "clihelp.h"
 
 #include <QCommandLineParser>
@@ -98,20 +99,6 @@ std::optional<double> parseDphiText(const QString &text, QString *error,
         return std::nullopt;
     }
     if (const auto problem = gaitlab::validateDphi(*value)) {
-        *error = QString::fromStdString(*problem);
-        return std::nullopt;
-    }
-    return value;
-}
-
-std::optional<double> parseThetaText(const QString &text, QString *error)
-{
-    const auto value = gaitlab::parseDphi(text.toStdString());
-    if (!value || gaitlab::isGaitName(text.toStdString())) {
-        *error = QStringLiteral("--theta '%1' is not a number or a pi fraction").arg(text);
-        return std::nullopt;
-    }
-    if (const auto problem = gaitlab::validateTheta(*value)) {
         *error = QString::fromStdString(*problem);
         return std::nullopt;
     }
@@ -248,34 +235,18 @@ CliParseResult parseCliArguments(const QStringList &arguments)
         args.method = *parsed;
     }
     // The body first: gait names and leg numbers are the body's.
-    if (parser.isSet(legs)) {
-        const auto parsed = parseCount(parser.value(legs), 0, 100);
-        if (!parsed || !gaitlab::LegLayout::validLegCount(static_cast<int>(*parsed)))
-            return fail(QStringLiteral("--legs '%1': %2")
-                            .arg(parser.value(legs),
-                                 QString::fromStdString(gaitlab::LegLayout::legCountRange())));
-        args.legs = gaitlab::LegLayout::symmetric(static_cast<int>(*parsed) / 2);
-    }
+    if (const QString error = parseLegsOption(parser, &args.legs); !error.isEmpty())
+        return fail(error);
     const auto bodyParse = [&args](const QString &text, QString *error) {
         return parseDphiText(text, error, args.legs);
     };
-    if (parser.isSet(gait)) {
-        if (args.command == "sweep")
-            return fail(QStringLiteral("sweep takes --dphi and --theta ranges, not --gait"));
-        if (parser.isSet(dphi) || parser.isSet(theta))
-            return fail(QStringLiteral("--gait sets dphi and theta; give it or --dphi/--theta"));
-        const std::string name = parser.value(gait).toStdString();
-        const auto named = gaitlab::findGait(args.legs, name);
-        if (!named)
-            return fail(QStringLiteral("--gait '%1' %2 the %3; its gaits: %4")
-                            .arg(parser.value(gait),
-                                 gaitlab::isGaitName(name) ? QStringLiteral("does not fit")
-                                                           : QStringLiteral("is not a gait of"),
-                                 QString::fromStdString(args.legs.bodyName()),
-                                 QString::fromStdString(gaitlab::gaitNames(args.legs))));
-        args.dphi = named->dphi;
-        args.theta = named->theta;
-    }
+    if (parser.isSet(gait) && args.command == "sweep")
+        return fail(QStringLiteral("sweep takes --dphi and --theta ranges, not --gait"));
+    gaitlab::GaitSpec named = gaitOf(args);
+    if (const QString error = parseGaitOption(parser, args.legs, &named); !error.isEmpty())
+        return fail(error);
+    args.dphi = named.dphi;
+    args.theta = named.theta;
     if (parser.isSet(dphi)) {
         if (args.command == "sweep") {
             QString error;
@@ -292,41 +263,19 @@ CliParseResult parseCliArguments(const QStringList &arguments)
     } else if (args.command == "sweep") {
         return fail(QStringLiteral("sweep needs --dphi FROM:TO:STEP"));
     }
-    if (parser.isSet(theta)) {
+    if (args.command == "sweep") {
         QString error;
-        if (args.command == "sweep") {
-            if (!parseAngleRange("--theta", parser.value(theta), parseThetaText, &args.thetaFrom,
-                                 &args.thetaTo, &args.thetaStep, &error))
-                return fail(error);
-        } else {
-            const auto parsed = parseThetaText(parser.value(theta), &error);
-            if (!parsed)
-                return fail(error);
-            args.theta = *parsed;
-        }
+        if (parser.isSet(theta) &&
+            !parseAngleRange("--theta", parser.value(theta), parseThetaValue, &args.thetaFrom,
+                             &args.thetaTo, &args.thetaStep, &error))
+            return fail(error);
+    } else if (const QString error = parseThetaOption(parser, &args.theta); !error.isEmpty()) {
+        return fail(error);
     }
-    for (const QString &leg : parser.values(failLeg)) {
-        const auto number = parseCount(leg, 1, args.legs.count());
-        if (!number)
-            return fail(QStringLiteral("--fail-leg '%1' must be a leg number 1-%2 of the %3")
-                            .arg(leg)
-                            .arg(args.legs.count())
-                            .arg(QString::fromStdString(args.legs.bodyName())));
-        if (args.failedLegs[static_cast<std::size_t>(*number - 1)])
-            return fail(QStringLiteral("--fail-leg %1 is given more than once").arg(leg));
-        args.failedLegs.set(static_cast<std::size_t>(*number - 1));
-    }
-    if (args.failedLegs.any() && args.failedLegs == args.legs.all())
-        return fail(QStringLiteral("--fail-leg: at least one leg must keep working"));
-    if (parser.isSet(failAt)) {
-        const auto parsed = parseCount(parser.value(failAt), 0, 10'000'000'000LL);
-        if (!parsed)
-            return fail(QStringLiteral("--fail-at '%1' must be a whole number in [0, 1e10]")
-                            .arg(parser.value(failAt)));
-        if (args.failedLegs.none())
-            return fail(QStringLiteral("--fail-at needs at least one --fail-leg"));
-        args.failAt = *parsed;
-    }
+    if (const QString error =
+            parseFailureOptions(parser, args.legs, &args.failedLegs, &args.failAt);
+        !error.isEmpty())
+        return fail(error);
     args.adapt = !parser.isSet(noAdapt);
     constexpr std::int64_t maxCount = std::numeric_limits<std::int64_t>::max() / 4;
     if (parser.isSet(seed)) {

@@ -19,6 +19,7 @@
 
 #include "animationrecorder.h"
 #include "atomicfile.h"
+#include "bodyoptions.h"
 #include "gaitspec.h"
 #include "mainwindow.h"
 #include "settings.h"
@@ -175,70 +176,27 @@ int main(int argc, char *argv[])
     Session session = window.currentSession();
     session.state.reset();
     bool changed = false;
-    // The body first: gait names and leg numbers are the body's (SPEC §12).
+    // The body first: gait names and leg numbers are the body's (SPEC §12); the rules are
+    // gaitlab-cli's (bodyoptions.h).
+    if (const QString error = parseLegsOption(parser, &session.legs); !error.isEmpty())
+        return fail(error);
     if (parser.isSet(legs)) {
-        bool ok = false;
-        const int count = parser.value(legs).toInt(&ok);
-        if (!ok || !gaitlab::LegLayout::validLegCount(count))
-            return fail(QStringLiteral("--legs '%1': %2")
-                            .arg(parser.value(legs),
-                                 QString::fromStdString(gaitlab::LegLayout::legCountRange())));
-        session.legs = gaitlab::LegLayout::symmetric(count / 2);
         session.failedLegs.reset();
         changed = true;
     }
-    if (parser.isSet(gait)) {
-        if (parser.isSet(dphi) || parser.isSet(theta))
-            return fail(QStringLiteral("--gait sets dphi and theta; give it or --dphi/--theta"));
-        const std::string name = parser.value(gait).toStdString();
-        const auto named = gaitlab::findGait(session.legs, name);
-        if (!named)
-            return fail(QStringLiteral("--gait '%1' %2 the %3; its gaits: %4")
-                            .arg(parser.value(gait),
-                                 gaitlab::isGaitName(name) ? QStringLiteral("does not fit")
-                                                           : QStringLiteral("is not a gait of"),
-                                 QString::fromStdString(session.legs.bodyName()),
-                                 QString::fromStdString(gaitlab::gaitNames(session.legs))));
-        session.dphi = named->dphi;
-        session.theta = named->theta;
-        changed = true;
-    }
-    if (parser.isSet(theta)) {
-        const std::string text = parser.value(theta).toStdString();
-        const auto parsed = gaitlab::isGaitName(text) ? std::nullopt : gaitlab::parseDphi(text);
-        if (!parsed)
-            return fail(QStringLiteral("--theta '%1' is not a number or a pi fraction")
-                            .arg(parser.value(theta)));
-        if (const auto error = gaitlab::validateTheta(*parsed))
-            return fail(QString::fromStdString(*error));
-        session.theta = *parsed;
-        changed = true;
-    }
+    gaitlab::GaitSpec angles{session.dphi, session.theta};
+    if (const QString error = parseGaitOption(parser, session.legs, &angles); !error.isEmpty())
+        return fail(error);
+    if (const QString error = parseThetaOption(parser, &angles.theta); !error.isEmpty())
+        return fail(error);
+    session.dphi = angles.dphi;
+    session.theta = angles.theta;
+    changed = changed || parser.isSet(gait) || parser.isSet(theta);
     gaitlab::LegMask failing;
-    for (const QString &text : parser.values(failLeg)) {
-        bool ok = false;
-        const int leg = text.toInt(&ok);
-        if (!ok || leg < 1 || leg > session.legs.count())
-            return fail(QStringLiteral("--fail-leg '%1' must be a leg number 1-%2 of the %3")
-                            .arg(text)
-                            .arg(session.legs.count())
-                            .arg(QString::fromStdString(session.legs.bodyName())));
-        if (failing[std::size_t(leg - 1)])
-            return fail(QStringLiteral("--fail-leg %1 is given more than once").arg(leg));
-        failing.set(std::size_t(leg - 1));
-    }
-    if (failing.any() && failing == session.legs.all())
-        return fail(QStringLiteral("--fail-leg: at least one leg must keep working"));
     std::int64_t failAtIteration = 0;
-    if (parser.isSet(failAt)) {
-        bool ok = false;
-        failAtIteration = parser.value(failAt).toLongLong(&ok);
-        if (!ok || failAtIteration < 0 || failAtIteration > 10'000'000'000LL)
-            return fail(QStringLiteral("--fail-at '%1' must be a whole number in [0, 1e10]")
-                            .arg(parser.value(failAt)));
-        if (failing.none())
-            return fail(QStringLiteral("--fail-at needs at least one --fail-leg"));
-    }
+    if (const QString error = parseFailureOptions(parser, session.legs, &failing, &failAtIteration);
+        !error.isEmpty())
+        return fail(error);
     if (parser.isSet(noAdapt)) {
         session.adapt = false;
         changed = true;
