@@ -56,6 +56,12 @@ struct Case
     double dphi;
 };
 
+// Readable test names (ctest lists the parameter).
+void PrintTo(const Case &c, std::ostream *os)
+{
+    *os << methodName(c.method) << ",dphi=" << c.dphi;
+}
+
 class BatchEngine : public ::testing::TestWithParam<Case>
 {};
 

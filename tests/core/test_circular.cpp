@@ -10,6 +10,12 @@ struct CircularCase
     double expected;
 };
 
+// Readable test names (ctest lists the parameter): "x=1.5pi,expected=-0.5pi".
+void PrintTo(const CircularCase &c, std::ostream *os)
+{
+    *os << "x=" << c.x / kPi << "pi,expected=" << c.expected / kPi << "pi";
+}
+
 class CircularDifferenceTest : public ::testing::TestWithParam<CircularCase>
 {};
 
@@ -47,6 +53,11 @@ struct ChordCase
     double b;
     double expected;
 };
+
+void PrintTo(const ChordCase &c, std::ostream *os)
+{
+    *os << "b=" << c.b << ",expected=" << c.expected;
+}
 
 class ChordDistanceTest : public ::testing::TestWithParam<ChordCase>
 {};

@@ -47,6 +47,12 @@ struct DivergingCase
     Settings settings;
 };
 
+// Readable test names (ctest lists the parameter).
+void PrintTo(const DivergingCase &c, std::ostream *os)
+{
+    *os << c.name;
+}
+
 Settings with(double dt, double Settings::*field, double value)
 {
     Settings s;

@@ -31,6 +31,12 @@ struct Gait
     double dphi;
 };
 
+// Readable test names (ctest lists the parameter).
+void PrintTo(const Gait &gait, std::ostream *os)
+{
+    *os << gait.name << ",dphi=" << gait.dphi;
+}
+
 } // namespace
 
 class PhaseLearnerGaits : public ::testing::TestWithParam<Gait>

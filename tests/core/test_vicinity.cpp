@@ -13,6 +13,12 @@ struct VicinityCase
     double expected; // eps' by Eq. 25-26 with psi = 8, sigma = 10, rho = 0.25
 };
 
+// Readable test names (ctest lists the parameter): "n=0.125,eps=0.5,expected=-1.25".
+void PrintTo(const VicinityCase &c, std::ostream *os)
+{
+    *os << "n=" << c.distance << ",eps=" << c.eps << ",expected=" << c.expected;
+}
+
 class VicinityRateTest : public ::testing::TestWithParam<VicinityCase>
 {};
 
