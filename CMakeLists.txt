@@ -13,6 +13,7 @@ endif()
 option(GAITLAB_BUILD_GUI "Build the Qt window and the widget tests" ON)
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(GAITLAB_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 # The reverse-DNS id of the desktop entry, the icon and the AppStream metainfo.
 set(GAITLAB_APP_ID "io.github.gaitlab.gaitlab" CACHE STRING "Desktop application id")
 

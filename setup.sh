@@ -65,14 +65,19 @@ test)
             fi
             timings+=("$name $((SECONDS - begin)) s")
         }
+        # -g1: line tables and function names, what a symbolised sanitizer report needs,
+        # without the tracking of variable locations that full -g spends most of the
+        # vectorised kernels' compile time on. The benchmarks never run here: not built.
         stage "sanitizer build" build/asan-build.log \
-            build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_SANITIZE=ON
+            build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_SANITIZE=ON \
+                -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGAITLAB_BUILD_BENCH=OFF
         stage "sanitizer ctest" build/asan-ctest.log \
             ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
         stage "fuzz build" build/fuzz-build.log \
             env CC=clang CXX=clang++ bash -c 'cmake -S . -B build-fuzz -G Ninja \
-                -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_FUZZ=ON -DGAITLAB_SANITIZE=ON \
-                -DGAITLAB_BUILD_GUI=OFF && cmake --build build-fuzz -j "$(nproc)" \
+                -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+                -DGAITLAB_FUZZ=ON -DGAITLAB_SANITIZE=ON -DGAITLAB_BUILD_GUI=OFF \
+                && cmake --build build-fuzz -j "$(nproc)" \
                 --target fuzz_sessionfile fuzz_cliarguments'
         stage "fuzz runs" build/fuzz-ctest.log \
             ctest --test-dir build-fuzz -L fuzz --output-on-failure -j "$(nproc)"
