@@ -14,6 +14,10 @@ option(GAITLAB_BUILD_GUI "Build the Qt window and the widget tests" ON)
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GAITLAB_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
+# Qt, GoogleTest and Eigen parsed once per kind of target instead of once per source file: the
+# widget library (reused by the window and the figures), the widget tests and the GoogleTest
+# tests (see gaitlab_core_test). Only headers from outside the project are precompiled.
+option(GAITLAB_PCH "Precompile the Qt, GoogleTest and Eigen headers" ON)
 # The reverse-DNS id of the desktop entry, the icon and the AppStream metainfo.
 set(GAITLAB_APP_ID "io.github.gaitlab.gaitlab" CACHE STRING "Desktop application id")
 

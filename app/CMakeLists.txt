@@ -31,6 +31,9 @@ if(GAITLAB_BUILD_GUI)
     target_link_libraries(gaitlab_window PUBLIC gaitlab_widgets gaitlab_figures Qt6::Widgets)
     target_compile_options(gaitlab_window PRIVATE -Wall -Wextra)
     target_compile_definitions(gaitlab_window PRIVATE GAITLAB_WINDOW_VERSION="${PROJECT_VERSION}")
+    if(GAITLAB_PCH)
+        target_precompile_headers(gaitlab_window REUSE_FROM gaitlab_widgets)
+    endif()
 
     qt_add_executable(gaitlab
         main.cpp
@@ -41,5 +44,8 @@ if(GAITLAB_BUILD_GUI)
                                                GAITLAB_APP_ID="${GAITLAB_APP_ID}")
     target_link_libraries(gaitlab PRIVATE gaitlab_window gaitlab_widgets gaitlab_cliparse gaitlab_core
                                           Qt6::Widgets)
+    if(GAITLAB_PCH)
+        target_precompile_headers(gaitlab REUSE_FROM gaitlab_widgets)
+    endif()
     install(TARGETS gaitlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

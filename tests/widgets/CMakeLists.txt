@@ -1,7 +1,29 @@
 # Qt Test widget tests, run offscreen: one executable per view or panel.
+# With GAITLAB_PCH they share one precompiled header of the Qt Test headers they include and
+# those of the widget library (widgets/CMakeLists.txt), built as tests/CMakeLists.txt builds
+# the GoogleTest one.
+if(GAITLAB_PCH)
+    file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pch.cpp CONTENT "// precompiled headers\n")
+    add_library(gaitlab_widget_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/pch.cpp)
+    target_link_libraries(gaitlab_widget_test_pch PRIVATE
+        gaitlab_widgets Qt6::Test Qt6::Widgets Qt6::Charts Qt6::Svg)
+    get_target_property(widget_headers gaitlab_widgets PRECOMPILE_HEADERS)
+    target_precompile_headers(gaitlab_widget_test_pch PRIVATE
+        <QTest> <QSignalSpy> <QImageReader> <QSettings> <QSlider> <QTemporaryDir>
+        <QXmlStreamReader>
+        ${widget_headers})
+    set_target_properties(gaitlab_widget_test_pch PROPERTIES AUTOMOC OFF)
+endif()
+function(gaitlab_widget_pch name)
+    if(GAITLAB_PCH)
+        target_precompile_headers(${name} REUSE_FROM gaitlab_widget_test_pch)
+    endif()
+endfunction()
+
 function(gaitlab_widget_test name)
     add_executable(${name} ${ARGN} widgettesting.h)
     target_link_libraries(${name} PRIVATE gaitlab_widgets Qt6::Test Qt6::Widgets Qt6::Charts Qt6::Svg)
+    gaitlab_widget_pch(${name})
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES
         ENVIRONMENT QT_QPA_PLATFORM=offscreen
@@ -29,6 +51,7 @@ set_target_properties(tst_mainwindow PROPERTIES AUTORCC ON)
 foreach(test tst_sessionfile tst_autosave)
     add_executable(${test} ${test}.cpp)
     target_link_libraries(${test} PRIVATE gaitlab_widgets Qt6::Test)
+    gaitlab_widget_pch(${test})
     add_test(NAME ${test} COMMAND ${test})
     set_tests_properties(${test} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen LABELS widgets)
 endforeach()
