@@ -15,8 +15,8 @@ option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(GAITLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GAITLAB_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 # Qt, GoogleTest and Eigen parsed once per kind of target instead of once per source file: the
-# widget library (reused by the window and the figures), the widget tests and the GoogleTest
-# tests (see gaitlab_core_test). Only headers from outside the project are precompiled.
+# widget library (reused by the window, the figures and gaitlab), the widget tests and the
+# GoogleTest tests of the core. Only headers from outside the project are precompiled.
 option(GAITLAB_PCH "Precompile the Qt, GoogleTest and Eigen headers" ON)
 # The reverse-DNS id of the desktop entry, the icon and the AppStream metainfo.
 set(GAITLAB_APP_ID "io.github.gaitlab.gaitlab" CACHE STRING "Desktop application id")
