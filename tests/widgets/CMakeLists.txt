@@ -62,9 +62,14 @@ target_compile_definitions(tst_sessionfile PRIVATE
 gaitlab_widget_test(tst_thesisfigures tst_thesisfigures.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
 target_link_libraries(tst_thesisfigures PRIVATE gaitlab_figures gaitlab_window)
 set_target_properties(tst_thesisfigures PROPERTIES AUTORCC ON)
-set_tests_properties(tst_thesisfigures PROPERTIES TIMEOUT 300)
+set_tests_properties(tst_thesisfigures PROPERTIES TIMEOUT 300 COST 120)
 
 # Issue 11: the window at any size, honest metrics, quiet CPU, the missing features.
 gaitlab_widget_test(tst_window tst_window.cpp ${PROJECT_SOURCE_DIR}/resources/gaitlab.qrc)
 target_link_libraries(tst_window PRIVATE gaitlab_window)
 set_target_properties(tst_window PROPERTIES AUTORCC ON)
+
+# The longest widget tests first under ctest -j (see COST in tests/app/CMakeLists.txt).
+set_tests_properties(tst_window PROPERTIES COST 60)
+set_tests_properties(tst_bodies tst_viewexporter tst_parameterpanel PROPERTIES COST 40)
+set_tests_properties(tst_mainwindow PROPERTIES COST 60)
