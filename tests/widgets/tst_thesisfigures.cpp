@@ -269,8 +269,9 @@ void TestThesisFigures::wholeRunWritesEveryFile()
              qPrintable(error));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Reported, not asserted: speed is for benchmarks (a loaded machine or a sanitizer build
+    // would fail a limit here without anything being wrong).
     qInfo("all figures in %.1f s", seconds);
-    QVERIFY(seconds < 120.0);
     QCOMPARE(calls, 20);
     const QDir out(dir.path());
     QString index;
