@@ -170,17 +170,12 @@ GAITLAB_LANE_INLINE LanePack select(LaneMask condition, LanePack a, LanePack b)
     return LanePack(condition.bits != 0 ? a.v : b.v);
 }
 
-// f of each element; GCC makes one vector instruction of the loop where there is one.
-template <typename F> GAITLAB_LANE_INLINE LanePack eachElement(LanePack x, F f)
+GAITLAB_LANE_INLINE LanePack floorOf(LanePack x)
 {
     LaneVector r;
     for (int k = 0; k < LanePack::kWidth; ++k)
-        r[k] = f(x.v[k]);
+        r[k] = std::floor(x.v[k]);
     return LanePack(r);
-}
-GAITLAB_LANE_INLINE LanePack floorOf(LanePack x)
-{
-    return eachElement(x, [](double e) GAITLAB_UNROLLED { return std::floor(e); });
 }
 GAITLAB_LANE_INLINE LanePack absOf(LanePack x)
 {
@@ -189,7 +184,10 @@ GAITLAB_LANE_INLINE LanePack absOf(LanePack x)
 }
 GAITLAB_LANE_INLINE LanePack sqrtOf(LanePack x)
 {
-    return eachElement(x, [](double e) GAITLAB_UNROLLED { return std::sqrt(e); });
+    LaneVector r;
+    for (int k = 0; k < LanePack::kWidth; ++k)
+        r[k] = std::sqrt(x.v[k]);
+    return LanePack(r);
 }
 GAITLAB_LANE_INLINE LanePack powerOfTwo(LanePack kShifted)
 {
