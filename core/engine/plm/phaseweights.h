@@ -6,47 +6,48 @@
 // exactly the thesis: front and hind keep +-dphi from the middle leg, twins are repelled
 // towards pi. Per lane; the fused kernel (plmkernel.cpp) calls these for every leg.
 
+#include <cmath>
+
 #include "circular.h"
 #include "lanekernel.h"
 
 namespace gaitlab {
 
 // wrapTwoPi without fmod, so the loop vectorises; the argument is within a few turns.
-template <typename T> GAITLAB_LANE_INLINE T wrapPhase(T x)
+GAITLAB_LANE_INLINE double wrapPhase(double x)
 {
-    const T r = x - kTwoPi * floorOf(x * (1.0 / kTwoPi));
-    return select(r >= kTwoPi, r - kTwoPi, select(r < 0.0, r + kTwoPi, r));
+    double r = x - kTwoPi * std::floor(x * (1.0 / kTwoPi));
+    return r >= kTwoPi ? r - kTwoPi : (r < 0.0 ? r + kTwoPi : r);
 }
 
 // d against the twin: g(m - m_twin - shift), shift = +-(theta - pi). The twin's d is the
 // negated argument, so |d| and with it the repulsion gate are the same for both legs of a pair.
-template <typename T> GAITLAB_LANE_INLINE T twinDifference(T m, T twin, double shift)
+GAITLAB_LANE_INLINE double twinDifference(double m, double twin, double shift)
 {
     return circularDifference(m - twin - shift);
 }
 // 1 - clip(|d / pi|, 0, 1): the repulsion from the twin (the c_k of Eq. 30-38).
-template <typename T> GAITLAB_LANE_INLINE T repulsionGate(T d)
+GAITLAB_LANE_INLINE double repulsionGate(double d)
 {
-    return 1.0 - clip(absOf(d / kPi), 0.0, 1.0);
+    return 1.0 - clip(std::fabs(d / kPi), 0.0, 1.0);
 }
 
 // d along the chain: g(m - m_neighbour) - offset (d_fm, d_hm of Eq. 30-38).
-template <typename T> GAITLAB_LANE_INLINE T chainDifference(T m, T neighbour, double offset)
+GAITLAB_LANE_INLINE double chainDifference(double m, double neighbour, double offset)
 {
     return circularDifference(m - neighbour) - offset;
 }
 // clip(|d / pi|, 0, 1): the offset term's gate (c_fm, c_hm).
-template <typename T> GAITLAB_LANE_INLINE T offsetGate(T d)
+GAITLAB_LANE_INLINE double offsetGate(double d)
 {
-    return clip(absOf(d / kPi), 0.0, 1.0);
+    return clip(std::fabs(d / kPi), 0.0, 1.0);
 }
 
 // m' = lambda d_twin c_twin - d_chain c_chain, then one Euler step mod 2 pi. A leg without a
 // twin term gets lambda = 0 and one without a chain term (the hub) its own m as neighbour with
 // offset 0, so that term is a zero: the thesis's "change = -d c" or "change = lambda d c" then
 // differ at most in the sign of a zero change, which m + rate * change and the wrap absorb.
-template <typename T>
-GAITLAB_LANE_INLINE T phaseWeightStep(T m, T twinTerm, T chainTerm, double rate)
+GAITLAB_LANE_INLINE double phaseWeightStep(double m, double twinTerm, double chainTerm, double rate)
 {
     return wrapPhase(m + rate * (twinTerm - chainTerm));
 }
