@@ -4,8 +4,6 @@
 
 #include "settings.h"
 
-namespace {
-
 std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, std::int64_t max)
 {
     bool ok = false;
@@ -15,7 +13,7 @@ std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, st
     return value;
 }
 
-} // namespace
+namespace {} // namespace
 
 QString parseLegsOption(const QCommandLineParser &parser, gaitlab::LegLayout *legs)
 {

@@ -16,6 +16,9 @@ class QCommandLineParser;
 // given and valid, and returns the error to print ("" when there is none). The callers parse
 // the body first: gait names and leg numbers are the body's.
 
+// A whole number in [min, max], or nothing.
+std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, std::int64_t max);
+
 // --legs N: the symmetric body of N legs.
 QString parseLegsOption(const QCommandLineParser &parser, gaitlab::LegLayout *legs);
 

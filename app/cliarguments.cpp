@@ -12,15 +12,6 @@ namespace {
 
 const QStringList kCommands{"learn", "walk", "bench", "sweep"};
 
-std::optional<std::int64_t> parseCount(const QString &text, std::int64_t min, std::int64_t max)
-{
-    bool ok = false;
-    const qlonglong value = text.toLongLong(&ok);
-    if (!ok || value < min || value > max)
-        return std::nullopt;
-    return value;
-}
-
 // A whole number in [0, 2^64 - 1], digits only: the seed range of the window and the
 // session files too.
 std::optional<std::uint64_t> parseSeed(const QString &text)
