@@ -13,6 +13,7 @@ add_library(gaitlab_core STATIC
     math/constants.h
     math/fastexp.h
     math/lanekernel.h
+    math/lanepack.h
     math/matsuoka.cpp math/matsuoka.h
     math/seededrandom.h
     math/specialnorm.cpp math/specialnorm.h
@@ -30,9 +31,13 @@ add_library(gaitlab_core STATIC
     engine/plm/phaselearnerbatch.cpp engine/plm/phaselearnerbatch.h
     engine/plm/phaseweights.h
     engine/plm/plmkernel.cpp engine/plm/plmkernel.h
+    engine/plm/plmkernelavx512.cpp
+    engine/plm/plmlanes.h
     engine/plm/signalphaseestimator.cpp engine/plm/signalphaseestimator.h
     engine/plm/trainingsignal.h
     engine/snm/snmkernel.cpp engine/snm/snmkernel.h
+    engine/snm/snmkernelavx512.cpp
+    engine/snm/snmlanes.h
     engine/snm/specialnormlearnerbatch.cpp engine/snm/specialnormlearnerbatch.h
     readout/gaitprobe.cpp readout/gaitprobe.h
     readout/gaitreadout.cpp readout/gaitreadout.h
@@ -77,5 +82,14 @@ target_compile_options(gaitlab_core PRIVATE -fno-math-errno -fno-trapping-math)
 option(GAITLAB_MULTIVERSION "Build x86-64-v3/v4 clones of the lane kernels (GCC, x86-64)" ON)
 if(GAITLAB_MULTIVERSION)
     target_compile_definitions(gaitlab_core PRIVATE GAITLAB_MULTIVERSION)
+    # The AVX-512 lane loops are built for x86-64-v4 as whole files: GCC 12 vectorises the
+    # comparisons of eight-lane packs only there, not in a target("...") function. They export
+    # nothing but their entry points, which run only on a CPU with AVX-512 (kernelpath.h);
+    # tests/core/avx512_symbols.sh keeps it so.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+        set_source_files_properties(engine/plm/plmkernelavx512.cpp engine/snm/snmkernelavx512.cpp
+            PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+        set(GAITLAB_AVX512_KERNELS ON PARENT_SCOPE)
+    endif()
 endif()
 set_target_properties(gaitlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,7 @@
 
 #include "lanebuffer.h"
 #include "lanekernel.h"
+#include "lanepack.h"
 
 namespace gaitlab {
 
@@ -21,27 +22,38 @@ public:
         : m_cur(lanes.cur(0, begin)), m_next(lanes.next(0, begin))
     {}
 
-    GAITLAB_LANE_INLINE double in(int c, std::size_t i) const { return m_cur[c * kStride + i]; }
-    GAITLAB_LANE_INLINE double &out(int c, std::size_t i) const { return m_next[c * kStride + i]; }
+    // T = double reads or writes lane i, T = LanePack lanes i to i + 7 (lanepack.h).
+    template <typename T = double> GAITLAB_LANE_INLINE T in(int c, std::size_t i) const
+    {
+        return loadLanes<T>(m_cur + c * kStride + i);
+    }
+    template <typename T = double> GAITLAB_LANE_INLINE T next(int c, std::size_t i) const
+    {
+        return loadLanes<T>(m_next + c * kStride + i);
+    }
+    template <typename T> GAITLAB_LANE_INLINE void put(int c, std::size_t i, T value) const
+    {
+        storeLanes(m_next + c * kStride + i, value);
+    }
     // Components c, c + 1, c + 2, c + 3 (a 4-vector such as y or a w_i).
-    GAITLAB_LANE_INLINE void in4(int c, std::size_t i, double (&v)[4]) const
+    template <typename T> GAITLAB_LANE_INLINE void in4(int c, std::size_t i, T (&v)[4]) const
     {
-        unrolled<4>([&](auto k) GAITLAB_UNROLLED { v[k] = in(c + k, i); });
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { v[k] = in<T>(c + k, i); });
     }
-    GAITLAB_LANE_INLINE void out4(int c, std::size_t i, const double (&v)[4]) const
+    template <typename T> GAITLAB_LANE_INLINE void next4(int c, std::size_t i, T (&v)[4]) const
     {
-        unrolled<4>([&](auto k) GAITLAB_UNROLLED { out(c + k, i) = v[k]; });
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { v[k] = next<T>(c + k, i); });
     }
-    GAITLAB_LANE_INLINE void next4(int c, std::size_t i, double (&v)[4]) const
+    template <typename T> GAITLAB_LANE_INLINE void put4(int c, std::size_t i, const T (&v)[4]) const
     {
-        unrolled<4>([&](auto k) GAITLAB_UNROLLED { v[k] = out(c + k, i); });
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { put(c + k, i, v[k]); });
     }
 
     // Keeps component c of lanes [0, n) through the step.
     void copy(int c, std::size_t n) const
     {
         for (std::size_t i = 0; i < n; ++i)
-            out(c, i) = in(c, i);
+            m_next[c * kStride + i] = m_cur[c * kStride + i];
     }
 
 private:

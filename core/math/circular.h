@@ -6,33 +6,31 @@
 #include <cmath>
 
 #include "constants.h"
+#include "lanepack.h"
 
 namespace gaitlab {
 
 // x < lo ? lo : (x > hi ? hi : x), written as min then max so that each select is one
 // min/max instruction: hi < x ? hi : x is exactly minpd(hi, x) and t < lo ? lo : t is
 // maxpd(lo, t), with NaN (the second operand) and signed zeros passed through as before.
-inline double clip(double x, double lo, double hi)
+// T is double or LanePack (lanepack.h), as in every lane-generic equation.
+template <typename T> GAITLAB_LANE_INLINE T clip(T x, double lo, double hi)
 {
-    const double t = hi < x ? hi : x;
-    return t < lo ? lo : t;
+    const T t = select(hi < x, T(hi), x);
+    return select(t < lo, T(lo), t);
 }
 
 // Eq. 24.
-inline double bump(double x)
+template <typename T> GAITLAB_LANE_INLINE T bump(T x)
 {
-    return x <= 1.0 ? 1.0 - x * x : 0.0;
+    return select(x <= 1.0, 1.0 - x * x, T(0.0));
 }
 
 // Eq. 29 with erratum E1: the signed circular difference in (-pi, pi] of two values in
 // [0, 2pi). The thesis's sign(x)(2pi - |x|) maps 1.5pi to +0.5pi; the difference is -0.5pi.
-inline double circularDifference(double x)
+template <typename T> GAITLAB_LANE_INLINE T circularDifference(T x)
 {
-    if (x > kPi)
-        return x - kTwoPi;
-    if (x <= -kPi)
-        return x + kTwoPi;
-    return x;
+    return select(x > kPi, x - kTwoPi, select(x <= -kPi, x + kTwoPi, x));
 }
 
 // Maps any finite x into [0, 2pi).

@@ -28,11 +28,12 @@ constexpr double kMinimumRadius = 1e-6;
 // The dynamic vicinity (Eq. 22-26, 39-42, SPEC §4): the rate of change of a weight's radius
 // eps given the distance n from the weight to the CPG state. It grows while y stays outside
 // half the radius and shrinks once y comes closer, so the weight stops following y.
-inline double vicinityRate(double distance, double eps, const VicinityParameters &vicinity)
+template <typename T>
+GAITLAB_LANE_INLINE T vicinityRate(T distance, T eps, const VicinityParameters &vicinity)
 {
-    const double x = clip(distance / eps, 0.0, 1.0) - 0.5;
-    const double c = vicinity.psi * x * x * x;
-    return c < 0.0 ? vicinity.sigma * c : vicinity.rho * eps * eps * c;
+    const T x = clip(distance / eps, 0.0, 1.0) - 0.5;
+    const T c = vicinity.psi * x * x * x;
+    return select(c < 0.0, vicinity.sigma * c, vicinity.rho * eps * eps * c);
 }
 
 inline double vicinityRate(double distance, double eps, const Settings &settings)
@@ -41,10 +42,10 @@ inline double vicinityRate(double distance, double eps, const Settings &settings
 }
 
 // One Euler step of the radius, kept positive.
-inline double nextRadius(double eps, double rate, double dt)
+template <typename T> GAITLAB_LANE_INLINE T nextRadius(T eps, T rate, double dt)
 {
-    const double next = eps + dt * rate;
-    return next > kMinimumRadius ? next : kMinimumRadius;
+    const T next = eps + dt * rate;
+    return select(next > kMinimumRadius, next, T(kMinimumRadius));
 }
 
 // eta(t) = eta0 / (1 + t / tau_eta) (erratum E3).

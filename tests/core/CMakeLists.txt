@@ -22,3 +22,10 @@ gaitlab_core_test(test_leglayout test_leglayout.cpp)
 gaitlab_core_test(test_kernelpaths test_kernelpaths.cpp)
 gaitlab_core_test(test_bodies test_bodies.cpp)
 gaitlab_core_test(test_gaitadaptation test_gaitadaptation.cpp)
+
+# Nothing compiled for AVX-512 may leak into the code a CPU without it runs.
+if(GAITLAB_AVX512_KERNELS)
+    add_test(NAME avx512_symbols
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/avx512_symbols.sh $<TARGET_FILE:gaitlab_core>)
+    set_tests_properties(avx512_symbols PROPERTIES LABELS core)
+endif()

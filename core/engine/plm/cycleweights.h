@@ -5,8 +5,6 @@
 // until phase learning has started (E6): before that phi_hat means nothing. Per lane; the
 // fused kernel (plmkernel.cpp) takes the exp of every leg at once.
 
-#include <cmath>
-
 #include "circular.h"
 #include "lanekernel.h"
 
@@ -14,21 +12,21 @@ namespace gaitlab {
 
 // phi_hat = 2 pi (1 - p) (Eq. 48), the same for every leg. p in [-1, 1] keeps it within
 // (-2pi, 4pi): one fold.
-GAITLAB_LANE_INLINE double foldedPhase(double p)
+template <typename T> GAITLAB_LANE_INLINE T foldedPhase(T p)
 {
-    const double x = kTwoPi * (1.0 - p);
-    return x - kTwoPi * std::floor(x * (1.0 / kTwoPi));
+    const T x = kTwoPi * (1.0 - p);
+    return x - kTwoPi * floorOf(x * (1.0 / kTwoPi));
 }
 
 // The exponent of p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49).
-GAITLAB_LANE_INLINE double cycleExponent(double m, double phiHat, double minusEpsPhase)
+template <typename T> GAITLAB_LANE_INLINE T cycleExponent(T m, T phiHat, double minusEpsPhase)
 {
-    const double offset = circularDifference(m - phiHat);
+    const T offset = circularDifference(m - phiHat);
     return minusEpsPhase * offset * offset;
 }
 
 // One Euler step of w_i' = (y - w_i) p_i^m (Eq. 50); k = dt started p_i^m.
-GAITLAB_LANE_INLINE double cycleWeightStep(double w, double y, double k)
+template <typename T> GAITLAB_LANE_INLINE T cycleWeightStep(T w, T y, T k)
 {
     return w + k * (y - w);
 }

@@ -6,48 +6,47 @@
 // exactly the thesis: front and hind keep +-dphi from the middle leg, twins are repelled
 // towards pi. Per lane; the fused kernel (plmkernel.cpp) calls these for every leg.
 
-#include <cmath>
-
 #include "circular.h"
 #include "lanekernel.h"
 
 namespace gaitlab {
 
 // wrapTwoPi without fmod, so the loop vectorises; the argument is within a few turns.
-GAITLAB_LANE_INLINE double wrapPhase(double x)
+template <typename T> GAITLAB_LANE_INLINE T wrapPhase(T x)
 {
-    double r = x - kTwoPi * std::floor(x * (1.0 / kTwoPi));
-    return r >= kTwoPi ? r - kTwoPi : (r < 0.0 ? r + kTwoPi : r);
+    const T r = x - kTwoPi * floorOf(x * (1.0 / kTwoPi));
+    return select(r >= kTwoPi, r - kTwoPi, select(r < 0.0, r + kTwoPi, r));
 }
 
 // d against the twin: g(m - m_twin - shift), shift = +-(theta - pi). The twin's d is the
 // negated argument, so |d| and with it the repulsion gate are the same for both legs of a pair.
-GAITLAB_LANE_INLINE double twinDifference(double m, double twin, double shift)
+template <typename T> GAITLAB_LANE_INLINE T twinDifference(T m, T twin, double shift)
 {
     return circularDifference(m - twin - shift);
 }
 // 1 - clip(|d / pi|, 0, 1): the repulsion from the twin (the c_k of Eq. 30-38).
-GAITLAB_LANE_INLINE double repulsionGate(double d)
+template <typename T> GAITLAB_LANE_INLINE T repulsionGate(T d)
 {
-    return 1.0 - clip(std::fabs(d / kPi), 0.0, 1.0);
+    return 1.0 - clip(absOf(d / kPi), 0.0, 1.0);
 }
 
 // d along the chain: g(m - m_neighbour) - offset (d_fm, d_hm of Eq. 30-38).
-GAITLAB_LANE_INLINE double chainDifference(double m, double neighbour, double offset)
+template <typename T> GAITLAB_LANE_INLINE T chainDifference(T m, T neighbour, double offset)
 {
     return circularDifference(m - neighbour) - offset;
 }
 // clip(|d / pi|, 0, 1): the offset term's gate (c_fm, c_hm).
-GAITLAB_LANE_INLINE double offsetGate(double d)
+template <typename T> GAITLAB_LANE_INLINE T offsetGate(T d)
 {
-    return clip(std::fabs(d / kPi), 0.0, 1.0);
+    return clip(absOf(d / kPi), 0.0, 1.0);
 }
 
 // m' = lambda d_twin c_twin - d_chain c_chain, then one Euler step mod 2 pi. A leg without a
 // twin term gets lambda = 0 and one without a chain term (the hub) its own m as neighbour with
 // offset 0, so that term is a zero: the thesis's "change = -d c" or "change = lambda d c" then
 // differ at most in the sign of a zero change, which m + rate * change and the wrap absorb.
-GAITLAB_LANE_INLINE double phaseWeightStep(double m, double twinTerm, double chainTerm, double rate)
+template <typename T>
+GAITLAB_LANE_INLINE T phaseWeightStep(T m, T twinTerm, T chainTerm, double rate)
 {
     return wrapPhase(m + rate * (twinTerm - chainTerm));
 }

@@ -4,8 +4,6 @@
 // its RBF s(t) pulses once per cycle and drives the phase learner (phaseestimator.h). Per
 // lane; the fused kernel (plmkernel.cpp) takes the exp of s with the legs' exps.
 
-#include <cmath>
-
 #include "circular.h"
 #include "lanekernel.h"
 #include "vicinity.h"
@@ -14,13 +12,14 @@ namespace gaitlab {
 
 // w_sig and its vicinity radius one Euler step on (Eq. 39-43): w_sig' = eta f(n / eps) d.
 // pullRate = dt eta.
-GAITLAB_LANE_INLINE void signalWeightStep(const double (&y)[4], const double (&w)[4], double eps,
-                                          double pullRate, const VicinityParameters &vicinity,
-                                          double dt, double (&wNext)[4], double &epsNext)
+template <typename T>
+GAITLAB_LANE_INLINE void signalWeightStep(const T (&y)[4], const T (&w)[4], T eps, double pullRate,
+                                          const VicinityParameters &vicinity, double dt,
+                                          T (&wNext)[4], T &epsNext)
 {
-    const double d0 = y[0] - w[0], d1 = y[1] - w[1], d2 = y[2] - w[2], d3 = y[3] - w[3];
-    const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
-    const double pull = pullRate * bump(distance / eps);
+    const T d0 = y[0] - w[0], d1 = y[1] - w[1], d2 = y[2] - w[2], d3 = y[3] - w[3];
+    const T distance = sqrtOf(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
+    const T pull = pullRate * bump(distance / eps);
     wNext[0] = w[0] + pull * d0;
     wNext[1] = w[1] + pull * d1;
     wNext[2] = w[2] + pull * d2;
@@ -29,10 +28,10 @@ GAITLAB_LANE_INLINE void signalWeightStep(const double (&y)[4], const double (&w
 }
 
 // The exponent of s = exp(-eps_sig |y - w_sig|^2) (Eq. 44).
-GAITLAB_LANE_INLINE double signalExponent(const double (&y)[4], const double (&w)[4],
-                                          double minusEpsSig)
+template <typename T>
+GAITLAB_LANE_INLINE T signalExponent(const T (&y)[4], const T (&w)[4], double minusEpsSig)
 {
-    const double e0 = y[0] - w[0], e1 = y[1] - w[1], e2 = y[2] - w[2], e3 = y[3] - w[3];
+    const T e0 = y[0] - w[0], e1 = y[1] - w[1], e2 = y[2] - w[2], e3 = y[3] - w[3];
     return minusEpsSig * (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3);
 }
 

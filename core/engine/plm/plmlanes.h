@@ -1,0 +1,171 @@
+#pragma once
+
+// One PLM step of one lane or of eight (lanepack.h), after the CPG: the weights on the limit
+// cycle, the weights within the phase, the training signal and the phase learner, in one pass
+// so that a lane's state is loaded once and the chains of different parts overlap. The
+// equations are in cycleweights.h, phaseweights.h, trainingsignal.h and phaseestimator.h;
+// this file only orders them. Every lane sees exactly the operations of the one-instance
+// formulas, in their order, so the bits do not depend on N, on the block, or on the
+// instruction set.
+//
+// Why it is fast: a lane needs 2k + 1 exps (one per leg, Eq. 49, and s, Eq. 44), each a
+// chain of ~14 dependent operations. They are taken together (deterministicExps), one step of
+// every chain before the next, so the core works on 2k + 1 chains at once instead of waiting
+// on one: that interleaving is the single largest saving. The body of `pairs` pairs is a
+// template argument, so the loops over legs unroll, the exps stay in registers and every row
+// offset is a constant.
+//
+// Included by plmkernel.cpp (portable, AVX2) and plmkernelavx512.cpp (AVX-512): everything
+// here is inline, so the AVX-512 build of it never leaves that file.
+
+#include <cstddef>
+
+#include "blockrows.h"
+#include "cycleweights.h"
+#include "fastexp.h"
+#include "lanepack.h"
+#include "phaseestimator.h"
+#include "phaselearnerbatch.h"
+#include "phaseweights.h"
+#include "plmkernel.h"
+#include "trainingsignal.h"
+#include "vicinity.h"
+
+namespace gaitlab {
+
+// The lane-invariant values of one step, with the couplings resolved (SPEC §12). The twin of
+// leg l is l ^ 1 (LegLayout::contralateral), so a pair is legs 2q, 2q + 1. A missing term
+// becomes an exact zero (see phaseWeightStep), not a select: GCC does not vectorise a select
+// on a loop-invariant condition here. Frozen legs are copied after the pass.
+template <int kPairs> struct PlmStep
+{
+    static constexpr int kLegs = 2 * kPairs;
+
+    explicit PlmStep(const PlmStepInput &input)
+        : dt(input.settings->dt), minusEpsPhase(-input.settings->epsPhase),
+          minusEpsSig(-input.settings->epsSig), phaseRate(input.settings->dt * input.settings->mu),
+          pullRate(input.settings->dt * learningRate(input.time, *input.settings)),
+          vicinity(VicinityParameters::from(*input.settings)), clock{input.settings->dt,
+                                                                     input.settings->kappa,
+                                                                     input.settings->a0,
+                                                                     input.settings->sigThreshold,
+                                                                     input.settings->sigGain}
+    {
+        const double lambda = input.settings->contralateral;
+        static constexpr PlmComponents c(kLegs);
+        unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
+            const PhaseCoupling &coupling = (*input.couplings)[l];
+            const bool hasNeighbour = coupling.neighbour >= 0;
+            neighbourRow[l] = c.m + (hasNeighbour ? coupling.neighbour : l);
+            offset[l] = hasNeighbour ? coupling.offset : 0.0;
+            twinStrength[l] = coupling.twin >= 0 ? lambda : 0.0;
+            shift[l] = coupling.shift;
+        });
+    }
+
+    double dt, minusEpsPhase, minusEpsSig, phaseRate, pullRate;
+    VicinityParameters vicinity;
+    PhaseEstimatorParameters clock;
+    int neighbourRow[kLegs];
+    double twinStrength[kLegs], shift[kLegs], offset[kLegs];
+};
+
+// The step has two independent parts, each a function of lane i (T = double) or of lanes
+// i to i + 7 (T = LanePack). The training signal is one long chain (a sqrt, two divisions,
+// then the exp of s); the rest is wide: 2k exps side by side, the weights, the phase learner.
+// plmSignalPart() returns the exponent of the new s, whose exp plmLegPart() takes with the
+// legs' ones, so the AVX-512 loop can run the signal part one pack ahead of the rest.
+
+// Training signal w_sig, eps_sig (Eq. 39-43); returns the exponent of the new s (Eq. 44).
+template <typename T, int kPairs>
+GAITLAB_LANE_INLINE T plmSignalPart(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i)
+{
+    static constexpr PlmComponents c(PlmStep<kPairs>::kLegs);
+    using B = PhaseLearnerBatch;
+    T y[4], yNext[4], wSig[4], wSigNext[4], epsSigNext;
+    rows.in4(B::kY, i, y);
+    rows.next4(B::kY, i, yNext);
+    rows.in4(c.wSig, i, wSig);
+    signalWeightStep(y, wSig, rows.in<T>(c.epsSig, i), step.pullRate, step.vicinity, step.dt,
+                     wSigNext, epsSigNext);
+    rows.put4(c.wSig, i, wSigNext);
+    rows.put(c.epsSig, i, epsSigNext);
+    return signalExponent(yNext, wSigNext, step.minusEpsSig);
+}
+
+// The rest of the step: s = exp(sExponent), the weights on the limit cycle, the weights
+// within the phase and the phase learner.
+template <typename T, int kPairs>
+GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i,
+                                    T sExponent)
+{
+    constexpr int kLegs = PlmStep<kPairs>::kLegs;
+    static constexpr PlmComponents c(kLegs);
+    using B = PhaseLearnerBatch;
+    T y[4], m[kLegs];
+    rows.in4(B::kY, i, y);
+    unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED { m[l] = rows.in<T>(c.m + l, i); });
+
+    // Every leg's p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49) and s, the exps side
+    // by side.
+    const T phiHat = foldedPhase(rows.in<T>(c.p, i));
+    T e[kLegs + 1];
+    unrolled<kLegs>(
+        [&](auto l) GAITLAB_UNROLLED { e[l] = cycleExponent(m[l], phiHat, step.minusEpsPhase); });
+    e[kLegs] = sExponent;
+    deterministicExps(e);
+
+    // Weights on the limit cycle (Eq. 50), gated by "started" (E6); failed legs stay.
+    const T started = rows.in<T>(c.started, i);
+    unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
+        const T k = step.dt * (started * e[l]);
+        unrolled<4>([&](auto d) GAITLAB_UNROLLED {
+            const T w = rows.in<T>(B::wComponent(l, d), i);
+            rows.put(B::wComponent(l, d), i, cycleWeightStep(w, y[d], k));
+        });
+    });
+
+    // Weights within the phase (Eq. 30-38). A pair's repulsion gate is computed once: the
+    // twins' differences are each other's negation, so |d| and the gate are equal.
+    unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED {
+        const int left = 2 * q, right = 2 * q + 1;
+        const T dLeft = twinDifference(m[left], m[right], step.shift[left]);
+        const T dRight = twinDifference(m[right], m[left], step.shift[right]);
+        const T gate = repulsionGate(dLeft);
+        const T twinTerm[2] = {step.twinStrength[left] * dLeft * gate,
+                               step.twinStrength[right] * dRight * gate};
+        unrolled<2>([&](auto side) GAITLAB_UNROLLED {
+            const int l = 2 * q + side;
+            const T d = chainDifference(m[l], rows.in<T>(step.neighbourRow[l], i), step.offset[l]);
+            const T chainTerm = d * offsetGate(d);
+            rows.put(c.m + l, i, phaseWeightStep(m[l], twinTerm[side], chainTerm, step.phaseRate));
+        });
+    });
+
+    // The phase learner p, a (Eq. 46-48, E2) and the s history for its peak test.
+    T p = rows.in<T>(c.p, i), a = rows.in<T>(c.a, i), startedNext = started,
+      resets = rows.in<T>(c.resets, i);
+    const T s = rows.in<T>(c.s, i), sPrev = rows.in<T>(c.sPrev, i);
+    phaseEstimatorStep(p, a, startedNext, resets, rows.in<T>(c.sPrev2, i), sPrev, s, step.clock);
+    rows.put(c.p, i, p);
+    rows.put(c.a, i, a);
+    rows.put(c.started, i, startedNext);
+    rows.put(c.resets, i, resets);
+    rows.put(c.s, i, e[kLegs]);
+    rows.put(c.sPrev, i, s);
+    rows.put(c.sPrev2, i, sPrev);
+}
+
+// One whole PLM step of lane i (T = double) or of lanes i to i + 7 (T = LanePack).
+template <typename T, int kPairs>
+GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i)
+{
+    plmLegPart<T>(step, rows, i, plmSignalPart<T>(step, rows, i));
+}
+
+// The AVX-512 lane loops (plmkernelavx512.cpp): lanes [0, n) of a block, eight at a time.
+void runPlmLanesAvx512(const PlmStep<2> &step, BlockRows rows, std::size_t n);
+void runPlmLanesAvx512(const PlmStep<3> &step, BlockRows rows, std::size_t n);
+void runPlmLanesAvx512(const PlmStep<4> &step, BlockRows rows, std::size_t n);
+
+} // namespace gaitlab

@@ -1,0 +1,118 @@
+#pragma once
+
+// One SNM weight step of one lane or of eight (lanepack.h), after the CPG: every pairwise
+// force and every weight's update in one pass, so the forces of a lane are summed in
+// registers instead of in a block-sized array per leg and dimension. Pairs are visited in the
+// order (0,1), (0,2), ..., so each leg's force sums its terms in the order of the
+// one-instance loop, and every lane gets the bits a single learner would, on every
+// instruction set. The number of working legs is a template argument: the loops over pairs
+// and legs unroll and the forces stay in registers.
+//
+// Included by snmkernel.cpp (portable, AVX2) and snmkernelavx512.cpp (AVX-512): everything
+// here is inline, so the AVX-512 build of it never leaves that file.
+
+#include <cstddef>
+
+#include "blockrows.h"
+#include "circular.h"
+#include "lanepack.h"
+#include "snmkernel.h"
+#include "vicinity.h"
+
+namespace gaitlab {
+
+// The lane-invariant values of one step, copied out of the input so that they stay in
+// registers (the input could alias the lanes the kernel writes).
+template <int kLegs> struct SnmStep
+{
+    static constexpr int kPairs = kLegs * (kLegs - 1) / 2;
+
+    explicit SnmStep(const SnmStepInput &input)
+        : share(input.share), rate(input.rate), dt(input.dt), vicinity(input.vicinity)
+    {
+        unrolled<4>([&](auto r) GAITLAB_UNROLLED {
+            unrolled<4>([&](auto k) GAITLAB_UNROLLED { g[r][k] = input.g[r][k]; });
+        });
+        unrolled<kPairs>([&](auto p) GAITLAB_UNROLLED { target[p] = input.target[p]; });
+        unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
+            wRow[j] = input.wRow[j];
+            epsRow[j] = input.epsRow[j];
+        });
+    }
+
+    double g[4][4];
+    double target[kPairs > 0 ? kPairs : 1];
+    int wRow[kLegs], epsRow[kLegs];
+    double share, rate, dt;
+    VicinityParameters vicinity;
+};
+
+// One SNM weight step of lane i (T = double) or of lanes i to i + 7 (T = LanePack).
+template <typename T, int kLegs>
+GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs> &step, BlockRows rows, std::size_t i)
+{
+    constexpr int kY = 0;
+    T w[kLegs][4], force[kLegs][4];
+    unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
+        rows.in4(step.wRow[j], i, w[j]);
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { force[j][k] = T(0.0); });
+    });
+
+    // Pairwise forces (Eq. 19-20): r_i^j pulls w_i towards w_j when they are further apart
+    // than D_ij in the special norm, pushes it away when closer; r_j^i = -r_i^j.
+    unrolled<kLegs>([&](auto a) GAITLAB_UNROLLED {
+        unrolled<kLegs>([&](auto b) GAITLAB_UNROLLED {
+            if constexpr (b > a) {
+                constexpr int pair = a * kLegs - a * (a + 1) / 2 + (b - a - 1);
+                T d[4], row[4];
+                unrolled<4>([&](auto k) GAITLAB_UNROLLED { d[k] = w[b][k] - w[a][k]; });
+                // (G d)_r summed over c in order. A row sum could only differ from the
+                // formula's 0 + ... in the sign of a zero, which the +0 start of the quadratic
+                // form absorbs.
+                unrolled<4>([&](auto r) GAITLAB_UNROLLED {
+                    row[r] = step.g[r][0] * d[0] + step.g[r][1] * d[1] + step.g[r][2] * d[2] +
+                             step.g[r][3] * d[3];
+                });
+                const T quadratic =
+                    0.0 + d[0] * row[0] + d[1] * row[1] + d[2] * row[2] + d[3] * row[3];
+                const T strength =
+                    clip(sqrtOf(quadratic) - step.target[pair], -2.0, 2.0) * step.share;
+                unrolled<4>([&](auto k) GAITLAB_UNROLLED {
+                    const T r = strength * d[k];
+                    force[a][k] += r;
+                    force[b][k] -= r;
+                });
+            }
+        });
+    });
+
+    // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
+    T y[4];
+    rows.in4(kY, i, y);
+    unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
+        T t[4];
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
+        // Squares are never -0, so starting the sum at the first one is exact.
+        const T distance = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+        const T e = rows.in<T>(step.epsRow[j], i);
+        const T c = bump(distance / e);
+        const T keep = 1.0 - c;
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED {
+            rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c * t[k] + keep * force[j][k]));
+        });
+        rows.put(step.epsRow[j], i,
+                 nextRadius(e, vicinityRate(distance, e, step.vicinity), step.dt));
+    });
+}
+
+// The AVX-512 lane loops (snmkernelavx512.cpp): lanes [0, n) of a block, eight at a time.
+void runSnmLanesAvx512(const SnmStep<1> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<2> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<3> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<4> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<5> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<6> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<7> &step, BlockRows rows, std::size_t n);
+void runSnmLanesAvx512(const SnmStep<8> &step, BlockRows rows, std::size_t n);
+
+} // namespace gaitlab
