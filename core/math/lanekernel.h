@@ -24,12 +24,12 @@
 #define GAITLAB_LANE_KERNEL
 #endif
 
-// Put before the x86-64-v4 (AVX-512) and x86-64-v3 (AVX2) builds of a fused kernel; the
-// caller picks one at run time (core/engine/kernelpath.h), so the program still runs on a CPU
-// without them.
+// GAITLAB_TARGET_PATHS: this build has the AVX2 and AVX-512 kernels, and the caller picks
+// one at run time (core/engine/kernelpath.h), so the program still runs on a CPU without
+// them. Put GAITLAB_TARGET_AVX2 before the x86-64-v3 (AVX2) build of a fused kernel; the
+// AVX-512 ones are whole files built for x86-64-v4 (core/CMakeLists.txt).
 #if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define GAITLAB_TARGET_PATHS 1
-#define GAITLAB_TARGET_AVX512 __attribute__((target("arch=x86-64-v4")))
 #define GAITLAB_TARGET_AVX2 __attribute__((target("arch=x86-64-v3")))
 #endif
 
