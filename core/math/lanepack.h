@@ -170,12 +170,17 @@ GAITLAB_LANE_INLINE LanePack select(LaneMask condition, LanePack a, LanePack b)
     return LanePack(condition.bits != 0 ? a.v : b.v);
 }
 
-GAITLAB_LANE_INLINE LanePack floorOf(LanePack x)
+// f of each element; GCC makes one vector instruction of the loop where there is one.
+template <typename F> GAITLAB_LANE_INLINE LanePack eachElement(LanePack x, F f)
 {
     LaneVector r;
     for (int k = 0; k < LanePack::kWidth; ++k)
-        r[k] = std::floor(x.v[k]);
+        r[k] = f(x.v[k]);
     return LanePack(r);
+}
+GAITLAB_LANE_INLINE LanePack floorOf(LanePack x)
+{
+    return eachElement(x, [](double e) GAITLAB_UNROLLED { return std::floor(e); });
 }
 GAITLAB_LANE_INLINE LanePack absOf(LanePack x)
 {
@@ -184,10 +189,7 @@ GAITLAB_LANE_INLINE LanePack absOf(LanePack x)
 }
 GAITLAB_LANE_INLINE LanePack sqrtOf(LanePack x)
 {
-    LaneVector r;
-    for (int k = 0; k < LanePack::kWidth; ++k)
-        r[k] = std::sqrt(x.v[k]);
-    return LanePack(r);
+    return eachElement(x, [](double e) GAITLAB_UNROLLED { return std::sqrt(e); });
 }
 GAITLAB_LANE_INLINE LanePack powerOfTwo(LanePack kShifted)
 {

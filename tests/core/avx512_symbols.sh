@@ -2,7 +2,7 @@
 # The AVX-512 lane loops are compiled for x86-64-v4 as whole files (core/CMakeLists.txt). An
 # inline function those files emitted out of line would be a weak symbol the linker may pick
 # for every caller in the program, running AVX-512 code on a CPU without it. So those objects
-# must define only their entry points (runPlmLanesAvx512, runSnmLanesAvx512) and local symbols.
+# must define only their entry points (plmLanesAvx512, snmBlockKernelAvx512) and local symbols.
 # usage: avx512_symbols.sh libgaitlab_core.a
 set -euo pipefail
 library=$1
@@ -16,7 +16,7 @@ entries=0
 while read -r type name; do
     case "$type" in
     T)
-        if [[ "$name" =~ ^gaitlab::run(Plm|Snm)LanesAvx512\( ]]; then
+        if [[ "$name" =~ ^gaitlab::(plmLanesAvx512|snmBlockKernelAvx512)\(int\)$ ]]; then
             entries=$((entries + 1))
         else
             echo "exported by an AVX-512 object: $type $name"
@@ -38,10 +38,9 @@ done < <(for m in $members; do
     (cd "$tmp" && ar x "$library" "$m" && nm -C --defined-only "$m" | cut -d' ' -f2-)
     rm -rf "$tmp"
 done)
-# Three PLM bodies (2, 3, 4 pairs) and eight SNM ones (1 to 8 working legs).
-if [ "$entries" -ne 11 ]; then
-    echo "expected 11 entry points, found $entries"
+if [ "$entries" -ne 2 ]; then
+    echo "expected 2 entry points, found $entries"
     status=1
 fi
-[ "$status" -eq 0 ] && echo "AVX-512 objects export only their 11 entry points"
+[ "$status" -eq 0 ] && echo "AVX-512 objects export only their 2 entry points"
 exit "$status"

@@ -1,9 +1,9 @@
 // The PLM lane loops for AVX-512. This file is compiled for x86-64-v4 as a whole
 // (core/CMakeLists.txt): GCC 12 vectorises the comparisons of a LanePack only in code built
 // for the instruction set; inside a target("...") function it takes them apart element by
-// element. Only the runPlmLanesAvx512 overloads leave this file (everything they inline is
-// inline and internal), and the program calls them only on a CPU with AVX-512
-// (kernelpath.h); tests/core/avx512_symbols.sh checks that nothing else is exported.
+// element. Only plmLanesAvx512 leaves this file (everything else is inline or internal), and
+// the program runs what it returns only on a CPU with AVX-512 (kernelpath.h);
+// tests/core/avx512_symbols.sh checks that nothing else is exported.
 
 #include "plmlanes.h"
 
@@ -18,8 +18,9 @@ namespace {
 // with the rest of the step of these eight: its chain then overlaps their wide part instead of
 // holding up the exps. The lanes after the last full eight one at a time, with the same
 // operations.
-template <int kPairs> void runLanes(const PlmStep<kPairs> &step, BlockRows rows, std::size_t n)
+template <int kPairs> void runLanes(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
+    const PlmStep<kPairs> step(input);
     constexpr std::size_t kWidth = LanePack::kWidth;
     std::size_t i = 0;
     if (n >= kWidth) {
@@ -38,17 +39,13 @@ template <int kPairs> void runLanes(const PlmStep<kPairs> &step, BlockRows rows,
 
 } // namespace
 
-void runPlmLanesAvx512(const PlmStep<2> &step, BlockRows rows, std::size_t n)
+PlmBlockKernel plmLanesAvx512(int pairs)
 {
-    runLanes(step, rows, n);
-}
-void runPlmLanesAvx512(const PlmStep<3> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runPlmLanesAvx512(const PlmStep<4> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
+    if (pairs == 2)
+        return &runLanes<2>;
+    if (pairs == 4)
+        return &runLanes<4>;
+    return &runLanes<3>;
 }
 
 } // namespace gaitlab

@@ -163,9 +163,8 @@ GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs> &step, BlockRows row
     plmLegPart<T>(step, rows, i, plmSignalPart<T>(step, rows, i));
 }
 
-// The AVX-512 lane loops (plmkernelavx512.cpp): lanes [0, n) of a block, eight at a time.
-void runPlmLanesAvx512(const PlmStep<2> &step, BlockRows rows, std::size_t n);
-void runPlmLanesAvx512(const PlmStep<3> &step, BlockRows rows, std::size_t n);
-void runPlmLanesAvx512(const PlmStep<4> &step, BlockRows rows, std::size_t n);
+// The AVX-512 lane loop for a body of `pairs` pairs (plmkernelavx512.cpp): the step of
+// lanes [0, n) of a block, eight at a time, without keeping the frozen legs.
+PlmBlockKernel plmLanesAvx512(int pairs);
 
 } // namespace gaitlab

@@ -29,19 +29,13 @@ GAITLAB_TARGET_AVX2 void stepSnmAvx2(const SnmStepInput &input, BlockRows rows, 
 {
     stepSnmByLane<kLegs>(input, rows, n);
 }
-// The AVX-512 build: the lane loop is in its own file, built for x86-64-v4 as a whole.
-template <int kLegs> void stepSnmAvx512(const SnmStepInput &input, BlockRows rows, std::size_t n)
-{
-    const SnmStep<kLegs> step(input);
-    runSnmLanesAvx512(step, rows, n);
-}
 #endif
 
 template <int kLegs> SnmBlockKernel forPath(KernelPath path)
 {
 #if defined(GAITLAB_TARGET_PATHS)
-    if (path == KernelPath::Avx512)
-        return &stepSnmAvx512<kLegs>;
+    if (path == KernelPath::Avx512) // its own file, built for x86-64-v4 as a whole
+        return snmBlockKernelAvx512(kLegs);
     if (path == KernelPath::Avx2)
         return &stepSnmAvx2<kLegs>;
 #endif

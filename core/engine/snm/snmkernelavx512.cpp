@@ -1,7 +1,9 @@
 // The SNM lane loops for AVX-512, compiled for x86-64-v4 as a whole like
-// plmkernelavx512.cpp (which says why). Only the runSnmLanesAvx512 overloads leave this file.
+// plmkernelavx512.cpp (which says why). Only snmBlockKernelAvx512 leaves this file.
 
 #include "snmlanes.h"
+
+#include <utility>
 
 #if defined(GAITLAB_TARGET_PATHS)
 
@@ -11,8 +13,9 @@ namespace {
 
 // Eight lanes per iteration (LanePack); the lanes after the last full eight one at a time,
 // with the same operations.
-template <int kLegs> void runLanes(const SnmStep<kLegs> &step, BlockRows rows, std::size_t n)
+template <int kLegs> void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
 {
+    const SnmStep<kLegs> step(input);
     std::size_t i = 0;
     for (; i + LanePack::kWidth <= n; i += LanePack::kWidth)
         stepSnmLanes<LanePack>(step, rows, i);
@@ -20,39 +23,18 @@ template <int kLegs> void runLanes(const SnmStep<kLegs> &step, BlockRows rows, s
         stepSnmLanes<double>(step, rows, i);
 }
 
+template <int... kLegs> SnmBlockKernel forLegs(int legs, std::integer_sequence<int, kLegs...>)
+{
+    SnmBlockKernel kernel = nullptr;
+    ((kernel = legs == kLegs + 1 ? &runLanes<kLegs + 1> : kernel), ...);
+    return kernel;
+}
+
 } // namespace
 
-void runSnmLanesAvx512(const SnmStep<1> &step, BlockRows rows, std::size_t n)
+SnmBlockKernel snmBlockKernelAvx512(int workingLegs)
 {
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<2> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<3> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<4> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<5> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<6> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<7> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
-}
-void runSnmLanesAvx512(const SnmStep<8> &step, BlockRows rows, std::size_t n)
-{
-    runLanes(step, rows, n);
+    return forLegs(workingLegs, std::make_integer_sequence<int, kMaxLegs>{});
 }
 
 } // namespace gaitlab

@@ -105,14 +105,7 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs> &step, BlockRows rows
     });
 }
 
-// The AVX-512 lane loops (snmkernelavx512.cpp): lanes [0, n) of a block, eight at a time.
-void runSnmLanesAvx512(const SnmStep<1> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<2> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<3> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<4> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<5> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<6> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<7> &step, BlockRows rows, std::size_t n);
-void runSnmLanesAvx512(const SnmStep<8> &step, BlockRows rows, std::size_t n);
+// The AVX-512 kernel for `workingLegs` (1 to kMaxLegs) working legs (snmkernelavx512.cpp).
+SnmBlockKernel snmBlockKernelAvx512(int workingLegs);
 
 } // namespace gaitlab
