@@ -92,15 +92,15 @@ struct LanePack
 
 static_assert(sizeof(LanePack) == LanePack::kWidth * sizeof(double), "a pack is eight doubles");
 
+// Typed accesses, not memcpy: a vector of doubles may alias doubles, LaneVector asks only
+// 8-byte alignment, and a sanitizer build checks these inline instead of calling memcpy.
 template <> GAITLAB_LANE_INLINE LanePack loadLanes<LanePack>(const double *p)
 {
-    LaneVector x;
-    std::memcpy(&x, p, sizeof x);
-    return LanePack(x);
+    return LanePack(*reinterpret_cast<const LaneVector *>(p));
 }
 GAITLAB_LANE_INLINE void storeLanes(double *p, LanePack x)
 {
-    std::memcpy(p, &x.v, sizeof x.v);
+    *reinterpret_cast<LaneVector *>(p) = x.v;
 }
 
 GAITLAB_LANE_INLINE LanePack operator+(LanePack a, LanePack b)
