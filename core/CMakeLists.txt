@@ -87,8 +87,17 @@ if(GAITLAB_MULTIVERSION)
     # nothing but their entry points, which run only on a CPU with AVX-512 (kernelpath.h);
     # tests/core/avx512_symbols.sh keeps it so.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+        set(avx512Options -march=x86-64-v4)
+        # AddressSanitizer checks each 64-byte pack access with a library call
+        # (__asan_loadN/__asan_storeN), a hundred per eight lanes: these loops then ran 150x
+        # slower and the figure tests timed out. They are left out of it, UBSan stays; their
+        # rows and offsets are those of the portable loops, which AddressSanitizer checks, and
+        # test_kernelpaths compares the two paths bit for bit in that build too.
+        if(GAITLAB_SANITIZE)
+            list(APPEND avx512Options -fno-sanitize=address)
+        endif()
         set_source_files_properties(engine/plm/plmkernelavx512.cpp engine/snm/snmkernelavx512.cpp
-            PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+            PROPERTIES COMPILE_OPTIONS "${avx512Options}")
         set(GAITLAB_AVX512_KERNELS ON PARENT_SCOPE)
     endif()
 endif()
