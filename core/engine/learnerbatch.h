@@ -79,15 +79,14 @@ public:
     }
     bool anyDiverged() const { return m_divergedCount > 0; }
 
-    // Lane components of y and the w_i, shared by both methods; each appends its own.
-    static int sharedComponents(const LegLayout &legs) { return kCpgDim + legs.count() * kCpgDim; }
-
-protected:
-    // Components shared by both methods; each subclass appends its own after them.
+    // Lane components shared by both methods, y then the w_i; each appends its own after them.
     static constexpr int kY = 0;
     static constexpr int kW = kY + kCpgDim;
     static constexpr int wComponent(int leg, int dim) { return kW + leg * kCpgDim + dim; }
+    static constexpr int sharedComponents(int legCount) { return kW + legCount * kCpgDim; }
+    static int sharedComponents(const LegLayout &legs) { return sharedComponents(legs.count()); }
 
+protected:
     LearnerBatch(Method method, int components, std::size_t instances, const Settings &settings,
                  const LegLayout &legs, const GaitSpec &gait);
 

@@ -10,16 +10,13 @@
 
 namespace gaitlab {
 
-// x < lo ? lo : (x > hi ? hi : x), written as min then max so that each select is one
-// min/max instruction: hi < x ? hi : x is exactly minpd(hi, x) and t < lo ? lo : t is
-// maxpd(lo, t), with NaN (the second operand) and signed zeros passed through as before.
+// x < lo ? lo : (x > hi ? hi : x) as a min then a max (lanepack.h): hi < x ? hi : x, then
+// t < lo ? lo : t, with NaN (the second operand) and signed zeros passed through as before.
 // T is double or LanePack (lanepack.h), as in every lane-generic equation.
 template <typename T> GAITLAB_LANE_INLINE T clip(T x, double lo, double hi)
 {
-    const T t = select(hi < x, T(hi), x);
-    return select(t < lo, T(lo), t);
+    return maxOf(T(lo), minOf(T(hi), x));
 }
-
 // Eq. 24.
 template <typename T> GAITLAB_LANE_INLINE T bump(T x)
 {

@@ -32,9 +32,8 @@ template <typename T, int K> GAITLAB_LANE_INLINE void deterministicExps(T (&x)[K
     T kShifted[K], r[K], p[K];
     unrolled<K>([&](auto j) GAITLAB_UNROLLED {
         // exp underflows to subnormals below -708; the learners only need "essentially zero".
-        // clip(x, -700, 700) as single min and max (see clip()).
-        T v = select(700.0 < x[j], T(700.0), x[j]);
-        v = select(v < -700.0, T(-700.0), v);
+        // clip(x, -700, 700); NaN passes through.
+        const T v = maxOf(T(-700.0), minOf(T(700.0), x[j]));
         kShifted[j] = v * log2e + shifter;
         const T k = kShifted[j] - shifter;
         r[j] = (v - k * ln2Hi) - k * ln2Lo;

@@ -16,6 +16,10 @@
 
 #include "lanekernel.h"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace gaitlab {
 
 GAITLAB_LANE_INLINE double select(bool condition, double a, double b)
@@ -31,6 +35,17 @@ GAITLAB_LANE_INLINE bool both(bool a, bool b)
 GAITLAB_LANE_INLINE bool either(bool a, bool b)
 {
     return a | b;
+}
+// a < b ? a : b and a > b ? a : b. On a NaN, and on equal values such as +0 and -0, both give
+// the second operand, which is what the x86 min and max instructions return: a pack takes each
+// in one instruction (a select is a compare and a blend, one after the other).
+GAITLAB_LANE_INLINE double minOf(double a, double b)
+{
+    return a < b ? a : b;
+}
+GAITLAB_LANE_INLINE double maxOf(double a, double b)
+{
+    return a > b ? a : b;
 }
 GAITLAB_LANE_INLINE double floorOf(double x)
 {
@@ -66,7 +81,6 @@ GAITLAB_LANE_INLINE void storeLanes(double *p, double x)
 }
 // Keeps the scheduling of a hand-interleaved kernel; nothing to keep for one lane.
 GAITLAB_LANE_INLINE void orderPoint(double &) {}
-
 #if defined(GAITLAB_HAS_LANE_VECTOR)
 
 typedef long LaneBitsVector __attribute__((vector_size(64), aligned(8)));
@@ -168,6 +182,23 @@ GAITLAB_LANE_INLINE LanePack select(LaneMask condition, LanePack a, LanePack b)
     // A comparison as the condition: GCC then selects with a mask register (AVX-512) or a
     // blend; a bare integer vector it would take apart element by element.
     return LanePack(condition.bits != 0 ? a.v : b.v);
+}
+
+GAITLAB_LANE_INLINE LanePack minOf(LanePack a, LanePack b)
+{
+#if defined(__AVX512F__)
+    return LanePack(_mm512_maskz_min_pd(0xff, a.v, b.v));
+#else
+    return select(a < b, a, b);
+#endif
+}
+GAITLAB_LANE_INLINE LanePack maxOf(LanePack a, LanePack b)
+{
+#if defined(__AVX512F__)
+    return LanePack(_mm512_maskz_max_pd(0xff, a.v, b.v));
+#else
+    return select(a > b, a, b);
+#endif
 }
 
 // f of each element; GCC makes one vector instruction of the loop where there is one.

@@ -45,7 +45,7 @@ inline double vicinityRate(double distance, double eps, const Settings &settings
 template <typename T> GAITLAB_LANE_INLINE T nextRadius(T eps, T rate, double dt)
 {
     const T next = eps + dt * rate;
-    return select(next > kMinimumRadius, next, T(kMinimumRadius));
+    return maxOf(next, T(kMinimumRadius)); // next > min ? next : min; NaN becomes min
 }
 
 // eta(t) = eta0 / (1 + t / tau_eta) (erratum E3).

@@ -110,12 +110,13 @@ void SnmKernel(benchmark::State &state)
     input.dt = settings.dt;
     input.vicinity = VicinityParameters::from(settings);
     input.workingLegs = legs;
+    input.allLegs = true;
     for (int leg = 0; leg < legs; ++leg) {
         input.wRow[leg] = kCpgDim + leg * kCpgDim;
         input.epsRow[leg] = kCpgDim + legs * kCpgDim + leg;
     }
     input.target.fill(1.0);
-    const SnmBlockKernel kernel = snmBlockKernel(legs, pathOf(state));
+    const SnmBlockKernel kernel = snmBlockKernel(legs, input.allLegs, pathOf(state));
     for (auto _ : state) {
         kernel(input, BlockRows(lanes, 0), kLanes);
         benchmark::ClobberMemory();

@@ -21,7 +21,7 @@ struct PhaseEstimatorParameters
 template <typename T> GAITLAB_LANE_INLINE T signalGate(T s, double threshold, double gain)
 {
     const T x = (s - threshold) * gain;
-    return select(x < 0.0, T(0.0), select(x > 1.0, T(1.0), x));
+    return maxOf(T(0.0), minOf(T(1.0), x));
 }
 
 // p falls at rate a (Eq. 46). Once per pulse, at the step after s peaked with s-hat > 0.5,

@@ -56,10 +56,6 @@ PhaseCouplings phaseCouplings(const LegLayout &legs, const GaitSpec &gait, const
 class PhaseLearnerBatch : public LearnerBatch
 {
 public:
-    using LearnerBatch::kW;
-    using LearnerBatch::kY;
-    using LearnerBatch::wComponent;
-
     PhaseLearnerBatch(std::size_t instances, const Settings &settings, const LegLayout &legs,
                       const GaitSpec &gait);
 

@@ -16,7 +16,9 @@
 // offset is a constant.
 //
 // Included by plmkernel.cpp (portable, AVX2) and plmkernelavx512.cpp (AVX-512): everything
-// here is inline, so the AVX-512 build of it never leaves that file.
+// here is always inlined (GAITLAB_LANE_INLINE, the constructors too), so the AVX-512 build of it
+// never leaves that file. A plain inline function is not enough: at -O2 GCC emitted the step's
+// constructor out of line, a weak symbol the linker may pick for the portable kernels as well.
 
 #include <cstddef>
 
@@ -41,7 +43,7 @@ template <int kPairs> struct PlmStep
 {
     static constexpr int kLegs = 2 * kPairs;
 
-    explicit PlmStep(const PlmStepInput &input)
+    GAITLAB_LANE_INLINE explicit PlmStep(const PlmStepInput &input)
         : dt(input.settings->dt), minusEpsPhase(-input.settings->epsPhase),
           minusEpsSig(-input.settings->epsSig), phaseRate(input.settings->dt * input.settings->mu),
           pullRate(input.settings->dt * learningRate(input.time, *input.settings)),

@@ -31,31 +31,33 @@ GAITLAB_TARGET_AVX2 void stepSnmAvx2(const SnmStepInput &input, BlockRows rows, 
 }
 #endif
 
-template <int kLegs> SnmBlockKernel forPath(KernelPath path)
+template <int kLegs> SnmBlockKernel forPath(bool allLegs, KernelPath path)
 {
 #if defined(GAITLAB_TARGET_PATHS)
     if (path == KernelPath::Avx512) // its own file, built for x86-64-v4 as a whole
-        return snmBlockKernelAvx512(kLegs);
+        return snmBlockKernelAvx512(kLegs, allLegs);
     if (path == KernelPath::Avx2)
         return &stepSnmAvx2<kLegs>;
 #endif
+    (void)allLegs;
     (void)path;
     return &stepSnmPortable<kLegs>;
 }
 
 template <int... kLegs>
-SnmBlockKernel forLegs(int legs, KernelPath path, std::integer_sequence<int, kLegs...>)
+SnmBlockKernel forLegs(int legs, bool allLegs, KernelPath path,
+                       std::integer_sequence<int, kLegs...>)
 {
     SnmBlockKernel kernel = nullptr;
-    ((kernel = legs == kLegs + 1 ? forPath<kLegs + 1>(path) : kernel), ...);
+    ((kernel = legs == kLegs + 1 ? forPath<kLegs + 1>(allLegs, path) : kernel), ...);
     return kernel;
 }
 
 } // namespace
 
-SnmBlockKernel snmBlockKernel(int workingLegs, KernelPath path)
+SnmBlockKernel snmBlockKernel(int workingLegs, bool allLegs, KernelPath path)
 {
-    return forLegs(workingLegs, path, std::make_integer_sequence<int, kMaxLegs>{});
+    return forLegs(workingLegs, allLegs, path, std::make_integer_sequence<int, kMaxLegs>{});
 }
 
 } // namespace gaitlab

@@ -12,10 +12,13 @@ namespace gaitlab {
 namespace {
 
 // Eight lanes per iteration (LanePack); the lanes after the last full eight one at a time,
-// with the same operations.
-template <int kLegs> void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
+// with the same operations. kAllLegs: the rows are constants (SnmStepInput::allLegs), so every
+// access is the block's base plus an offset, where run-time rows each want a pointer of their
+// own, more than the core has registers for.
+template <int kLegs, bool kAllLegs>
+void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
 {
-    const SnmStep<kLegs> step(input);
+    const SnmStep<kLegs, kAllLegs> step(input);
     std::size_t i = 0;
     for (; i + LanePack::kWidth <= n; i += LanePack::kWidth)
         stepSnmLanes<LanePack>(step, rows, i);
@@ -23,18 +26,23 @@ template <int kLegs> void runLanes(const SnmStepInput &input, BlockRows rows, st
         stepSnmLanes<double>(step, rows, i);
 }
 
-template <int... kLegs> SnmBlockKernel forLegs(int legs, std::integer_sequence<int, kLegs...>)
+template <int... kLegs>
+SnmBlockKernel forLegs(int legs, bool allLegs, std::integer_sequence<int, kLegs...>)
 {
     SnmBlockKernel kernel = nullptr;
-    ((kernel = legs == kLegs + 1 ? &runLanes<kLegs + 1> : kernel), ...);
+    // Only even counts are whole bodies.
+    ((kernel = legs != kLegs + 1           ? kernel
+               : allLegs && kLegs % 2 == 1 ? &runLanes<kLegs + 1, true>
+                                           : &runLanes<kLegs + 1, false>),
+     ...);
     return kernel;
 }
 
 } // namespace
 
-SnmBlockKernel snmBlockKernelAvx512(int workingLegs)
+SnmBlockKernel snmBlockKernelAvx512(int workingLegs, bool allLegs)
 {
-    return forLegs(workingLegs, std::make_integer_sequence<int, kMaxLegs>{});
+    return forLegs(workingLegs, allLegs, std::make_integer_sequence<int, kMaxLegs>{});
 }
 
 } // namespace gaitlab

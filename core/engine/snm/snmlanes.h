@@ -9,7 +9,9 @@
 // and legs unroll and the forces stay in registers.
 //
 // Included by snmkernel.cpp (portable, AVX2) and snmkernelavx512.cpp (AVX-512): everything
-// here is inline, so the AVX-512 build of it never leaves that file.
+// here is always inlined (GAITLAB_LANE_INLINE, the constructors too), so the AVX-512 build of it
+// never leaves that file. A plain inline function is not enough: at -O2 GCC emitted the step's
+// constructor out of line, a weak symbol the linker may pick for the portable kernels as well.
 
 #include <cstddef>
 
@@ -22,12 +24,13 @@
 namespace gaitlab {
 
 // The lane-invariant values of one step, copied out of the input so that they stay in
-// registers (the input could alias the lanes the kernel writes).
-template <int kLegs> struct SnmStep
+// registers (the input could alias the lanes the kernel writes). kAllLegs: the working legs
+// are the body's kLegs legs in order (SnmStepInput::allLegs), so their rows are constants.
+template <int kLegs, bool kAllLegs = false> struct SnmStep
 {
     static constexpr int kPairs = kLegs * (kLegs - 1) / 2;
 
-    explicit SnmStep(const SnmStepInput &input)
+    GAITLAB_LANE_INLINE explicit SnmStep(const SnmStepInput &input)
         : share(input.share), rate(input.rate), dt(input.dt), vicinity(input.vicinity)
     {
         unrolled<4>([&](auto r) GAITLAB_UNROLLED {
@@ -35,8 +38,8 @@ template <int kLegs> struct SnmStep
         });
         unrolled<kPairs>([&](auto p) GAITLAB_UNROLLED { target[p] = input.target[p]; });
         unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
-            wRow[j] = input.wRow[j];
-            epsRow[j] = input.epsRow[j];
+            wRow[j] = kAllLegs ? LearnerBatch::wComponent(j, 0) : input.wRow[j];
+            epsRow[j] = kAllLegs ? snmEpsComponent(kLegs, j) : input.epsRow[j];
         });
     }
 
@@ -48,8 +51,9 @@ template <int kLegs> struct SnmStep
 };
 
 // One SNM weight step of lane i (T = double) or of lanes i to i + 7 (T = LanePack).
-template <typename T, int kLegs>
-GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs> &step, BlockRows rows, std::size_t i)
+template <typename T, int kLegs, bool kAllLegs>
+GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, BlockRows rows,
+                                      std::size_t i)
 {
     constexpr int kY = 0;
     T w[kLegs][4], force[kLegs][4];
@@ -105,7 +109,8 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs> &step, BlockRows rows
     });
 }
 
-// The AVX-512 kernel for `workingLegs` (1 to kMaxLegs) working legs (snmkernelavx512.cpp).
-SnmBlockKernel snmBlockKernelAvx512(int workingLegs);
+// The AVX-512 kernel for `workingLegs` (1 to kMaxLegs) working legs (snmkernelavx512.cpp),
+// with constant rows when allLegs (SnmStepInput).
+SnmBlockKernel snmBlockKernelAvx512(int workingLegs, bool allLegs);
 
 } // namespace gaitlab

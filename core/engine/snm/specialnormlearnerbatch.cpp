@@ -53,6 +53,7 @@ void SpecialNormLearnerBatch::parametersChanged()
                 input.target[pairs++] = chordDistance(std::fabs(phase[i] - phase[j]));
     }
     input.workingLegs = working;
+    input.allLegs = working == m_legs.count();
     input.share = working > 0 ? 1.0 / working : 0.0;
 }
 
@@ -62,7 +63,8 @@ void SpecialNormLearnerBatch::computeNext(std::size_t begin, std::size_t end)
     const BlockRows rows(m_lanes, begin);
     m_input.rate = m_settings.dt * learningRate(time(), m_settings);
     if (m_input.workingLegs > 0)
-        snmBlockKernel(m_input.workingLegs, kernelPath())(m_input, rows, end - begin);
+        snmBlockKernel(m_input.workingLegs, m_input.allLegs, kernelPath())(m_input, rows,
+                                                                           end - begin);
     // A failed leg's w_i and eps_i stay where they were.
     for (int leg = 0; leg < m_legs.count(); ++leg)
         if (m_failed[leg]) {

@@ -31,7 +31,7 @@ protected:
 
 private:
     // eps_i follows the shared components, one per leg.
-    int epsComponent(int leg) const { return sharedComponents(m_legs) + leg; }
+    int epsComponent(int leg) const { return snmEpsComponent(m_legs.count(), leg); }
 
     SpecialNorm m_norm;
     Settings m_normSettings; // the CPG settings m_norm was fitted for
