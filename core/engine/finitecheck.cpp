@@ -4,43 +4,43 @@
 
 namespace gaitlab {
 
-// The sum of a lane's components is finite when every component is (the other way round
-// only fails on an overflow of the sum, which the exact test then clears), and x - x is 0 for
-// a finite x and NaN otherwise: one add per component. Eight lanes at a time, the components
-// spread over eight accumulators kept in registers so that the adds do not wait on each other.
+// The sum of every value of the block is finite only when every value is: a NaN stays NaN, an
+// infinity stays infinite or meets the opposite one and becomes NaN. (The other way round only
+// fails when the sum overflows; the caller's exact test per lane then finds nothing.) x - x is
+// 0 for a finite x and NaN otherwise. The block's rows are added pack by pack into eight
+// accumulators kept in registers, so that the adds do not wait on each other, and reduced once
+// for the whole block: one add per value.
 GAITLAB_LANE_KERNEL
 bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
 {
     const int components = lanes.components();
-    std::size_t lane = begin;
+    const std::size_t n = end - begin;
+    double total = 0.0;
+    std::size_t tail = 0; // the lanes after the last full pack, summed one by one
 #if defined(GAITLAB_HAS_LANE_VECTOR)
     constexpr std::size_t kWidth = sizeof(LaneVector) / sizeof(double);
-    for (; lane + kWidth <= end; lane += kWidth) {
-        LaneVector sum[8] = {};
-        int c = 0;
-        for (; c + 8 <= components; c += 8)
-            for (int k = 0; k < 8; ++k)
-                sum[k] += *reinterpret_cast<const LaneVector *>(lanes.next(c + k, lane));
-        for (; c < components; ++c)
-            sum[0] += *reinterpret_cast<const LaneVector *>(lanes.next(c, lane));
-        const LaneVector total =
-            ((sum[0] + sum[1]) + (sum[2] + sum[3])) + ((sum[4] + sum[5]) + (sum[6] + sum[7]));
-        const auto finite = total - total == 0.0; // -1 in every finite element
-        long all = -1;
-        for (std::size_t i = 0; i < kWidth; ++i)
-            all &= finite[i];
-        if (all == 0)
-            return false;
+    constexpr std::size_t kPacks = LaneBuffer::kBlockLanes / kWidth;
+    static_assert(kPacks == 8, "one accumulator per pack of a block's row");
+    const std::size_t packs = n / kWidth;
+    LaneVector sum[kPacks] = {};
+    for (int c = 0; c < components; ++c) {
+        const double *row = lanes.next(c, begin);
+        for (std::size_t k = 0; k < kPacks; ++k)
+            if (k < packs)
+                sum[k] += *reinterpret_cast<const LaneVector *>(row + k * kWidth);
     }
+    const LaneVector all =
+        ((sum[0] + sum[1]) + (sum[2] + sum[3])) + ((sum[4] + sum[5]) + (sum[6] + sum[7]));
+    for (std::size_t k = 0; k < kWidth; ++k)
+        total += all[k];
+    tail = packs * kWidth;
 #endif
-    for (; lane < end; ++lane) {
-        double sum = 0.0;
-        for (int c = 0; c < components; ++c)
-            sum += *lanes.next(c, lane);
-        if (sum - sum != 0.0)
-            return false;
+    for (int c = 0; c < components; ++c) {
+        const double *row = lanes.next(c, begin);
+        for (std::size_t i = tail; i < n; ++i)
+            total += row[i];
     }
-    return true;
+    return total - total == 0.0;
 }
 
 } // namespace gaitlab

@@ -20,6 +20,7 @@ gaitlab_core_test(test_divergence test_divergence.cpp)
 gaitlab_core_test(test_vicinity test_vicinity.cpp)
 gaitlab_core_test(test_leglayout test_leglayout.cpp)
 gaitlab_core_test(test_kernelpaths test_kernelpaths.cpp)
+gaitlab_core_test(test_finitecheck test_finitecheck.cpp)
 gaitlab_core_test(test_bodies test_bodies.cpp)
 gaitlab_core_test(test_gaitadaptation test_gaitadaptation.cpp)
 
