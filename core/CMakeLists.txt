@@ -88,13 +88,15 @@ if(GAITLAB_MULTIVERSION)
     # tests/core/avx512_symbols.sh keeps it so.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
         set(avx512Options -march=x86-64-v4)
-        # AddressSanitizer checks each 64-byte pack access with a library call
-        # (__asan_loadN/__asan_storeN), a hundred per eight lanes: these loops then ran 150x
-        # slower and the figure tests timed out. They are left out of it, UBSan stays; their
-        # rows and offsets are those of the portable loops, which AddressSanitizer checks, and
-        # test_kernelpaths compares the two paths bit for bit in that build too.
+        # Not instrumented in a sanitizer build. AddressSanitizer checks each 64-byte pack
+        # access with a library call (__asan_loadN/__asan_storeN), a hundred per eight lanes:
+        # these loops then ran 150x slower and the figure tests timed out. UBSan checks only
+        # their scalar tail lanes and array indices, and took the SNM file's compile from 15 s
+        # to two minutes of a 20-minute CI. The same equations and rows are checked by both
+        # sanitizers in the portable kernels, and test_kernelpaths compares the two paths bit
+        # for bit in that build too.
         if(GAITLAB_SANITIZE)
-            list(APPEND avx512Options -fno-sanitize=address)
+            list(APPEND avx512Options -fno-sanitize=all)
         endif()
         set_source_files_properties(engine/plm/plmkernelavx512.cpp engine/snm/snmkernelavx512.cpp
             PROPERTIES COMPILE_OPTIONS "${avx512Options}")

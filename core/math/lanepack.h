@@ -233,7 +233,11 @@ GAITLAB_LANE_INLINE LanePack powerOfTwo(LanePack kShifted)
 // in the AVX-512 kernels, where a pack is one register.
 GAITLAB_LANE_INLINE void orderPoint(LanePack &x)
 {
+#if defined(__AVX512F__)
     asm volatile("" : "+v"(x.v));
+#else
+    (void)x; // a pack is several registers (and Clang refuses the constraint)
+#endif
 }
 
 #endif

@@ -26,15 +26,21 @@ void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
         stepSnmLanes<double>(step, rows, i);
 }
 
+// With constant rows only for whole bodies (two to four pairs): a working-leg count that is
+// not one has lost legs, and its rows are the run-time ones.
+template <int kLegs> SnmBlockKernel kernelFor(bool allLegs)
+{
+    if constexpr (kLegs % 2 == 0 && kLegs >= 4)
+        if (allLegs)
+            return &runLanes<kLegs, true>;
+    return &runLanes<kLegs, false>;
+}
+
 template <int... kLegs>
 SnmBlockKernel forLegs(int legs, bool allLegs, std::integer_sequence<int, kLegs...>)
 {
     SnmBlockKernel kernel = nullptr;
-    // Only even counts are whole bodies.
-    ((kernel = legs != kLegs + 1           ? kernel
-               : allLegs && kLegs % 2 == 1 ? &runLanes<kLegs + 1, true>
-                                           : &runLanes<kLegs + 1, false>),
-     ...);
+    ((kernel = legs == kLegs + 1 ? kernelFor<kLegs + 1>(allLegs) : kernel), ...);
     return kernel;
 }
 
