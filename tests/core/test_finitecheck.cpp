@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -65,17 +66,18 @@ TEST_P(FiniteCheck, FindsEveryNonFiniteValueInItsBlockOnly)
             }
 }
 
-TEST_P(FiniteCheck, OppositeInfinitiesInDifferentLanesDoNotCancel)
+// +inf in one lane and -inf in another add up to NaN, never to a finite value: both in the
+// lanes after the last full pack (N = 7), or in the first and last pack of a full block.
+TEST(FiniteCheckSum, OppositeInfinitiesInDifferentLanesDoNotCancel)
 {
-    const std::size_t lanes = GetParam();
-    if (lanes < 2)
-        GTEST_SKIP() << "needs two lanes in a block";
-    LaneBuffer buffer(kComponents, lanes);
-    fill(buffer);
-    const std::size_t end = std::min(lanes, LaneBuffer::kBlockLanes);
-    *buffer.next(3, 0) = std::numeric_limits<double>::infinity();
-    *buffer.next(40, end - 1) = -std::numeric_limits<double>::infinity();
-    EXPECT_FALSE(allFinite(buffer, 0, end));
+    for (std::size_t lanes : {std::size_t{7}, std::size_t{64}, std::size_t{75}}) {
+        LaneBuffer buffer(kComponents, lanes);
+        fill(buffer);
+        const std::size_t end = std::min(lanes, LaneBuffer::kBlockLanes);
+        *buffer.next(3, 0) = std::numeric_limits<double>::infinity();
+        *buffer.next(40, end - 1) = -std::numeric_limits<double>::infinity();
+        EXPECT_FALSE(allFinite(buffer, 0, end)) << "N = " << lanes;
+    }
 }
 
 // N = 1, a pack less one, one pack, a block less one, one block, a block and a pack and three.
