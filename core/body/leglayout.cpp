@@ -23,11 +23,6 @@ LegLayout LegLayout::symmetric(int pairs)
     return LegLayout(pairs >= kMinPairs && pairs <= kMaxPairs ? pairs : 3);
 }
 
-bool LegLayout::validLegCount(int legs)
-{
-    return legs % 2 == 0 && legs / 2 >= kMinPairs && legs / 2 <= kMaxPairs;
-}
-
 std::string LegLayout::legCountRange()
 {
     return "legs must be 4, 6 or 8";

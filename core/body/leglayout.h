@@ -40,7 +40,10 @@ public:
     // validate with validLegCount first).
     static LegLayout symmetric(int pairs);
     static LegLayout hexapod() { return symmetric(3); }
-    static bool validLegCount(int legs);
+    static constexpr bool validLegCount(int legs)
+    {
+        return legs % 2 == 0 && legs / 2 >= kMinPairs && legs / 2 <= kMaxPairs;
+    }
     // "legs must be 4, 6 or 8" when not.
     static std::string legCountRange();
 

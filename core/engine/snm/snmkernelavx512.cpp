@@ -26,11 +26,11 @@ void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
         stepSnmLanes<double>(step, rows, i);
 }
 
-// With constant rows only for whole bodies (two to four pairs): a working-leg count that is
-// not one has lost legs, and its rows are the run-time ones.
+// With constant rows only for whole bodies: a working-leg count that is not one has lost
+// legs, and its rows are the run-time ones.
 template <int kLegs> SnmBlockKernel kernelFor(bool allLegs)
 {
-    if constexpr (kLegs % 2 == 0 && kLegs >= 4)
+    if constexpr (LegLayout::validLegCount(kLegs))
         if (allLegs)
             return &runLanes<kLegs, true>;
     return &runLanes<kLegs, false>;
