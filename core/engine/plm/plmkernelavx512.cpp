@@ -14,23 +14,28 @@ namespace gaitlab {
 namespace {
 
 // Eight lanes per iteration, written out (LanePack), so that the exp chains are interleaved
-// as deterministicExps orders them. The training signal of the next eight lanes is taken
-// with the rest of the step of these eight: its chain then overlaps their wide part instead of
-// holding up the exps. The lanes after the last full eight one at a time, with the same
-// operations.
+// as deterministicExps orders them. The exponents of the next eight lanes (training signal and
+// legs, plmlanes.h) are taken with the rest of the step of these eight: their chains then
+// overlap its wide part instead of holding up the exps. The lanes after the last full eight
+// one at a time, with the same operations.
 template <int kPairs> void runLanes(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
     const PlmStep<kPairs> step(input);
     constexpr std::size_t kWidth = LanePack::kWidth;
     std::size_t i = 0;
     if (n >= kWidth) {
-        LanePack sExponent = plmSignalPart<LanePack>(step, rows, 0);
+        constexpr int kLegs = 2 * kPairs;
+        LanePack e[kLegs + 1];
+        e[kLegs] = plmSignalPart<LanePack>(step, rows, 0);
+        plmLegExponents<LanePack>(step, rows, 0, e);
         for (; i + 2 * kWidth <= n; i += kWidth) {
-            const LanePack nextExponent = plmSignalPart<LanePack>(step, rows, i + kWidth);
-            plmLegPart<LanePack>(step, rows, i, sExponent);
-            sExponent = nextExponent;
+            LanePack next[kLegs + 1];
+            next[kLegs] = plmSignalPart<LanePack>(step, rows, i + kWidth);
+            plmLegExponents<LanePack>(step, rows, i + kWidth, next);
+            plmLegPart<LanePack>(step, rows, i, e);
+            unrolled<kLegs + 1>([&](auto l) GAITLAB_UNROLLED { e[l] = next[l]; });
         }
-        plmLegPart<LanePack>(step, rows, i, sExponent);
+        plmLegPart<LanePack>(step, rows, i, e);
         i += kWidth;
     }
     for (; i < n; ++i)

@@ -72,11 +72,12 @@ template <int kPairs> struct PlmStep
     double twinStrength[kLegs], shift[kLegs], offset[kLegs];
 };
 
-// The step has two independent parts, each a function of lane i (T = double) or of lanes
-// i to i + 7 (T = LanePack). The training signal is one long chain (a sqrt, two divisions,
-// then the exp of s); the rest is wide: 2k exps side by side, the weights, the phase learner.
-// plmSignalPart() returns the exponent of the new s, whose exp plmLegPart() takes with the
-// legs' ones, so the AVX-512 loop can run the signal part one pack ahead of the rest.
+// The step in three parts, each a function of lane i (T = double) or of lanes i to i + 7
+// (T = LanePack). plmSignalPart() (the training signal: a sqrt, two divisions, the exponent of
+// the new s) and plmLegExponents() (phi_hat and every leg's exponent) only read; they give
+// the exponents whose exps plmLegPart() takes, then the weights and the phase learner. The
+// AVX-512 loop runs the first two one pack ahead, so the exps start as soon as a pack does
+// instead of after two chains of their own.
 
 // Training signal w_sig, eps_sig (Eq. 39-43); returns the exponent of the new s (Eq. 44).
 template <typename T, int kPairs>
@@ -95,11 +96,24 @@ GAITLAB_LANE_INLINE T plmSignalPart(const PlmStep<kPairs> &step, BlockRows rows,
     return signalExponent(yNext, wSigNext, step.minusEpsSig);
 }
 
-// The rest of the step: s = exp(sExponent), the weights on the limit cycle, the weights
-// within the phase and the phase learner.
+// The exponents of every leg's p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49).
+template <typename T, int kPairs>
+GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i,
+                                         T (&e)[2 * kPairs + 1])
+{
+    constexpr int kLegs = PlmStep<kPairs>::kLegs;
+    static constexpr PlmComponents c(kLegs);
+    const T phiHat = foldedPhase(rows.in<T>(c.p, i));
+    unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
+        e[l] = cycleExponent(rows.in<T>(c.m + l, i), phiHat, step.minusEpsPhase);
+    });
+}
+
+// The rest of the step: the exps of e (the legs' and s), the weights on the limit cycle, the
+// weights within the phase and the phase learner.
 template <typename T, int kPairs>
 GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i,
-                                    T sExponent)
+                                    T (&e)[2 * kPairs + 1])
 {
     constexpr int kLegs = PlmStep<kPairs>::kLegs;
     static constexpr PlmComponents c(kLegs);
@@ -107,14 +121,6 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows,
     T y[4], m[kLegs];
     rows.in4(B::kY, i, y);
     unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED { m[l] = rows.in<T>(c.m + l, i); });
-
-    // Every leg's p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49) and s, the exps side
-    // by side.
-    const T phiHat = foldedPhase(rows.in<T>(c.p, i));
-    T e[kLegs + 1];
-    unrolled<kLegs>(
-        [&](auto l) GAITLAB_UNROLLED { e[l] = cycleExponent(m[l], phiHat, step.minusEpsPhase); });
-    e[kLegs] = sExponent;
     deterministicExps(e);
 
     // Weights on the limit cycle (Eq. 50), gated by "started" (E6); failed legs stay.
@@ -162,7 +168,10 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows,
 template <typename T, int kPairs>
 GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i)
 {
-    plmLegPart<T>(step, rows, i, plmSignalPart<T>(step, rows, i));
+    T e[2 * kPairs + 1];
+    e[2 * kPairs] = plmSignalPart<T>(step, rows, i);
+    plmLegExponents<T>(step, rows, i, e);
+    plmLegPart<T>(step, rows, i, e);
 }
 
 // The AVX-512 lane loop for a body of `pairs` pairs (plmkernelavx512.cpp): the step of
