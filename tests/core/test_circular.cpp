@@ -1,6 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
 #include "circular.h"
+#include "cycleweights.h"
+#include "phaseweights.h"
+#include "settings.h"
 
 using namespace gaitlab;
 
@@ -100,4 +109,56 @@ TEST(WrapTwoPi, IntoZeroTwoPi)
     EXPECT_LT(wrapTwoPi(kTwoPi), kTwoPi);
     EXPECT_GE(wrapTwoPi(-1e-300), 0.0);
     EXPECT_LT(wrapTwoPi(-1e-300), kTwoPi);
+}
+
+// The PLM writes two of its equations more cheaply than the thesis does (cycleweights.h,
+// phaseweights.h). They must give the thesis's bits for every finite or infinite input: the
+// circular boundaries exactly, just beside them, zeros of both signs and a sweep of values.
+TEST(PlmCheaperForms, GiveTheFormulasBits)
+{
+    const auto bits = [](double v) {
+        std::uint64_t b;
+        std::memcpy(&b, &v, sizeof b);
+        return b;
+    };
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              kPi,
+                              -kPi,
+                              kTwoPi,
+                              -kTwoPi,
+                              1e-300,
+                              -1e-300,
+                              3.0,
+                              -3.0,
+                              6.0,
+                              -6.0,
+                              std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity()};
+    for (double edge : {kPi, -kPi, kTwoPi, -kTwoPi, 0.0})
+        for (int k = 1; k <= 4; ++k) {
+            double up = edge, down = edge;
+            for (int j = 0; j < k; ++j) {
+                up = std::nextafter(up, INFINITY);
+                down = std::nextafter(down, -INFINITY);
+            }
+            xs.push_back(up);
+            xs.push_back(down);
+        }
+    for (int i = -2000; i <= 2000; ++i)
+        xs.push_back(i * (kTwoPi / 1999.0));
+    const double minusEpsPhase = -Settings{}.epsPhase;
+    for (double x : xs) {
+        // cycleExponent(m, phi_hat) of m - phi_hat = x against -eps g(x)^2, Eq. 49.
+        const double g = circularDifference(x);
+        EXPECT_EQ(bits(cycleExponent(x, 0.0, minusEpsPhase)), bits(minusEpsPhase * g * g))
+            << "x = " << x;
+        // The gates against clip(|d / pi|, 0, 1), Eq. 30-38.
+        EXPECT_EQ(bits(offsetGate(x)), bits(clip(absOf(x / kPi), 0.0, 1.0))) << "d = " << x;
+        EXPECT_EQ(bits(repulsionGate(x)), bits(1.0 - clip(absOf(x / kPi), 0.0, 1.0)))
+            << "d = " << x;
+    }
+    // A NaN stays a NaN (its sign is not kept: the lane diverges at that step).
+    EXPECT_TRUE(std::isnan(cycleExponent(std::nan(""), 0.0, minusEpsPhase)));
+    EXPECT_TRUE(std::isnan(offsetGate(std::nan(""))));
 }

@@ -21,7 +21,13 @@ template <typename T> GAITLAB_LANE_INLINE T foldedPhase(T p)
 // The exponent of p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49).
 template <typename T> GAITLAB_LANE_INLINE T cycleExponent(T m, T phiHat, double minusEpsPhase)
 {
-    const T offset = circularDifference(m - phiHat);
+    // Only g's square is needed, so its sign is not: with y = |m - phi_hat|, |g| is
+    // y > pi ? 2pi - y : y, one test instead of two (the vector units do one a cycle). Each
+    // branch is g's own value or its negation (a - b = -(b - a) in IEEE arithmetic, and
+    // -pi + 2pi is pi exactly), which the square does not see. Only a NaN may come out with
+    // another sign, in a lane that diverges at this step anyway.
+    const T y = absOf(m - phiHat);
+    const T offset = select(y > kPi, kTwoPi - y, y);
     return minusEpsPhase * offset * offset;
 }
 

@@ -24,10 +24,16 @@ template <typename T> GAITLAB_LANE_INLINE T twinDifference(T m, T twin, double s
 {
     return circularDifference(m - twin - shift);
 }
+// clip(|d / pi|, 0, 1) as one min: an absolute value is never below 0 (nor -0), so the lower
+// clamp never acts, and a NaN passes the min (lanepack.h) as it passed the clip.
+template <typename T> GAITLAB_LANE_INLINE T unitGate(T d)
+{
+    return minOf(T(1.0), absOf(d / kPi));
+}
 // 1 - clip(|d / pi|, 0, 1): the repulsion from the twin (the c_k of Eq. 30-38).
 template <typename T> GAITLAB_LANE_INLINE T repulsionGate(T d)
 {
-    return 1.0 - clip(absOf(d / kPi), 0.0, 1.0);
+    return 1.0 - unitGate(d);
 }
 
 // d along the chain: g(m - m_neighbour) - offset (d_fm, d_hm of Eq. 30-38).
@@ -38,7 +44,7 @@ template <typename T> GAITLAB_LANE_INLINE T chainDifference(T m, T neighbour, do
 // clip(|d / pi|, 0, 1): the offset term's gate (c_fm, c_hm).
 template <typename T> GAITLAB_LANE_INLINE T offsetGate(T d)
 {
-    return clip(absOf(d / kPi), 0.0, 1.0);
+    return unitGate(d);
 }
 
 // m' = lambda d_twin c_twin - d_chain c_chain, then one Euler step mod 2 pi. A leg without a
