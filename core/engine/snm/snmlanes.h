@@ -62,22 +62,6 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         unrolled<4>([&](auto k) GAITLAB_UNROLLED { force[j][k] = T(0.0); });
     });
 
-    // Attraction to y inside the vicinity (Eq. 27-28): its gate c_i and the new radius come
-    // first, a long chain (sqrt, division) that then overlaps the pair forces instead of
-    // ending the step.
-    T y[4], c[kLegs];
-    rows.in4(kY, i, y);
-    unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
-        T t[4];
-        unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
-        // Squares are never -0, so starting the sum at the first one is exact.
-        const T distance = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
-        const T e = rows.in<T>(step.epsRow[j], i);
-        c[j] = bump(distance / e);
-        rows.put(step.epsRow[j], i,
-                 nextRadius(e, vicinityRate(distance, e, step.vicinity), step.dt));
-    });
-
     // Pairwise forces (Eq. 19-20): r_i^j pulls w_i towards w_j when they are further apart
     // than D_ij in the special norm, pushes it away when closer; r_j^i = -r_i^j.
     unrolled<kLegs>([&](auto a) GAITLAB_UNROLLED {
@@ -106,13 +90,22 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         });
     });
 
-    // The attraction blended with the pair forces; t = y - w_i again, the same operation.
+    // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
+    T y[4];
+    rows.in4(kY, i, y);
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
-        const T keep = 1.0 - c[j];
+        T t[4];
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
+        // Squares are never -0, so starting the sum at the first one is exact.
+        const T distance = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+        const T e = rows.in<T>(step.epsRow[j], i);
+        const T c = bump(distance / e);
+        const T keep = 1.0 - c;
         unrolled<4>([&](auto k) GAITLAB_UNROLLED {
-            const T t = y[k] - w[j][k];
-            rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c[j] * t + keep * force[j][k]));
+            rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c * t[k] + keep * force[j][k]));
         });
+        rows.put(step.epsRow[j], i,
+                 nextRadius(e, vicinityRate(distance, e, step.vicinity), step.dt));
     });
 }
 
