@@ -73,11 +73,11 @@ template <int kPairs> struct PlmStep
 };
 
 // The step in three parts, each a function of lane i (T = double) or of lanes i to i + 7
-// (T = LanePack). plmSignalPart() (the training signal: a sqrt, two divisions, the exponent of
-// the new s) and plmLegExponents() (phi_hat and every leg's exponent) only read; they give
-// the exponents whose exps plmLegPart() takes, then the weights and the phase learner. The
-// AVX-512 loop runs the first two one pack ahead, so the exps start as soon as a pack does
-// instead of after two chains of their own.
+// (T = LanePack). plmSignalPart() (the training signal: a sqrt, two divisions; it writes w_sig
+// and eps_sig) and plmLegExponents() (phi_hat and every leg's exponent; it only reads) give
+// the exponents whose exps plmLegPart() takes, then the weights and the phase learner. No part
+// reads what another writes, so the AVX-512 loop can run the first two one pack ahead: the
+// exps start as soon as a pack does instead of after two chains of their own.
 
 // Training signal w_sig, eps_sig (Eq. 39-43); returns the exponent of the new s (Eq. 44).
 template <typename T, int kPairs>
