@@ -1,12 +1,14 @@
 #pragma once
 
 // One SNM weight step of one lane or of eight (lanepack.h), after the CPG: every pairwise
-// force and every weight's update in one pass over the lanes. The pass first computes the
-// pairs' forces r (15 for six legs), then each leg in turn sums its own in the order of the
-// one-instance loop, o = 0, 1, ..., and updates its weight, so every lane gets the bits a
-// single learner would, on every instruction set. Summing per leg, not per pair, keeps four
-// forces live instead of 4 x legs, which the vector registers do not hold together with the
-// weights (4% faster than the pair-by-pair sum). The number of working legs is a template
+// force and every weight's update in one pass over the lanes. Each leg's force sums its terms
+// in the order of the one-instance loop, partner 0, 1, ..., so every lane gets the bits a
+// single learner would, on every instruction set. Two schedules give that order: summing pair
+// by pair (pairs (0,1), (0,2), ... each added to both of its legs) keeps 4 x legs forces live;
+// computing every pair's force first and then summing leg by leg keeps four, at the cost of
+// storing the pairs' forces. Measured (bench_kernels, AVX-512): for six legs the second is 7%
+// faster (the forces and weights together do not fit the 32 vector registers), for eight legs
+// 10% slower (28 pairs), for four the same. The number of working legs is a template
 // argument: the loops over pairs and legs unroll.
 //
 // Included by snmkernel.cpp (portable, AVX2) and snmkernelavx512.cpp (AVX-512): everything
@@ -64,33 +66,69 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
 {
     constexpr int kY = 0;
     constexpr int kPairs = SnmStep<kLegs, kAllLegs>::kPairs;
+    // See the top of the file; up to 15 pairs (six legs) summing per leg is the faster way,
+    // for 28 (eight legs) storing all their forces costs more than the spills of summing per
+    // pair. The bits are the same either way.
+    constexpr bool kSumPerLeg = kPairs <= 15;
     T w[kLegs][4];
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED { rows.in4(step.wRow[j], i, w[j]); });
 
-    // Pairwise forces (Eq. 19-20): r_i^j pulls w_i towards w_j when they are further apart
-    // than D_ij in the special norm, pushes it away when closer; r_j^i = -r_i^j.
-    T pull[kPairs > 0 ? kPairs : 1][4];
+    // Pairwise forces (Eq. 19-20): r_a^b pulls w_a towards w_b when they are further apart
+    // than D_ab in the special norm, pushes it away when closer; r_b^a = -r_a^b.
+    const auto pairForce = [&](auto a, auto b, T(&r)[4]) GAITLAB_UNROLLED {
+        constexpr int pair = pairIndex(kLegs, a, b);
+        T d[4], row[4];
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { d[k] = w[b][k] - w[a][k]; });
+        // (G d)_r summed over c in order. A row sum could only differ from the formula's
+        // 0 + ... in the sign of a zero, which the +0 start of the quadratic form absorbs.
+        unrolled<4>([&](auto r) GAITLAB_UNROLLED {
+            row[r] = step.g[r][0] * d[0] + step.g[r][1] * d[1] + step.g[r][2] * d[2] +
+                     step.g[r][3] * d[3];
+        });
+        const T quadratic = 0.0 + d[0] * row[0] + d[1] * row[1] + d[2] * row[2] + d[3] * row[3];
+        const T strength = clip(sqrtOf(quadratic) - step.target[pair], -2.0, 2.0) * step.share;
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { r[k] = strength * d[k]; });
+    };
+    // Per pair: force_a += r, force_b -= r, pairs in order; per leg: r_a^b for all pairs
+    // first, then each leg's sum over b = 0, 1, ... The order of each leg's terms is the same.
+    T pull[kSumPerLeg ? kPairs : 1][4];
+    T force[kSumPerLeg ? 1 : kLegs][4];
+    if constexpr (!kSumPerLeg)
+        unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
+            unrolled<4>([&](auto k) GAITLAB_UNROLLED { force[j][k] = T(0.0); });
+        });
     unrolled<kLegs>([&](auto a) GAITLAB_UNROLLED {
         unrolled<kLegs>([&](auto b) GAITLAB_UNROLLED {
             if constexpr (b > a) {
-                constexpr int pair = pairIndex(kLegs, a, b);
-                T d[4], row[4];
-                unrolled<4>([&](auto k) GAITLAB_UNROLLED { d[k] = w[b][k] - w[a][k]; });
-                // (G d)_r summed over c in order. A row sum could only differ from the
-                // formula's 0 + ... in the sign of a zero, which the +0 start of the quadratic
-                // form absorbs.
-                unrolled<4>([&](auto r) GAITLAB_UNROLLED {
-                    row[r] = step.g[r][0] * d[0] + step.g[r][1] * d[1] + step.g[r][2] * d[2] +
-                             step.g[r][3] * d[3];
-                });
-                const T quadratic =
-                    0.0 + d[0] * row[0] + d[1] * row[1] + d[2] * row[2] + d[3] * row[3];
-                const T strength =
-                    clip(sqrtOf(quadratic) - step.target[pair], -2.0, 2.0) * step.share;
-                unrolled<4>([&](auto k) GAITLAB_UNROLLED { pull[pair][k] = strength * d[k]; });
+                if constexpr (kSumPerLeg) {
+                    pairForce(a, b, pull[pairIndex(kLegs, a, b)]);
+                } else {
+                    T r[4];
+                    pairForce(a, b, r);
+                    unrolled<4>([&](auto k) GAITLAB_UNROLLED {
+                        force[a][k] += r[k];
+                        force[b][k] -= r[k];
+                    });
+                }
             }
         });
     });
+    // The force on leg j.
+    const auto forceOn = [&](auto j, T(&f)[4]) GAITLAB_UNROLLED {
+        if constexpr (kSumPerLeg) {
+            unrolled<4>([&](auto k) GAITLAB_UNROLLED { f[k] = T(0.0); });
+            unrolled<kLegs>([&](auto b) GAITLAB_UNROLLED {
+                unrolled<4>([&](auto k) GAITLAB_UNROLLED {
+                    if constexpr (b < j)
+                        f[k] -= pull[pairIndex(kLegs, b, j)][k];
+                    else if constexpr (b > j)
+                        f[k] += pull[pairIndex(kLegs, j, b)][k];
+                });
+            });
+        } else {
+            unrolled<4>([&](auto k) GAITLAB_UNROLLED { f[k] = force[j][k]; });
+        }
+    };
 
     // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28).
     T y[4];
@@ -103,18 +141,10 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         const T e = rows.in<T>(step.epsRow[j], i);
         const T c = bump(distance / e);
         const T keep = 1.0 - c;
-        // The sum of r_j^o over o = 0, 1, ... in order, as the one-instance loop adds them.
-        T force[4] = {T(0.0), T(0.0), T(0.0), T(0.0)};
-        unrolled<kLegs>([&](auto o) GAITLAB_UNROLLED {
-            unrolled<4>([&](auto k) GAITLAB_UNROLLED {
-                if constexpr (o < j)
-                    force[k] -= pull[pairIndex(kLegs, o, j)][k];
-                else if constexpr (o > j)
-                    force[k] += pull[pairIndex(kLegs, j, o)][k];
-            });
-        });
+        T f[4];
+        forceOn(j, f);
         unrolled<4>([&](auto k) GAITLAB_UNROLLED {
-            rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c * t[k] + keep * force[k]));
+            rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c * t[k] + keep * f[k]));
         });
         rows.put(step.epsRow[j], i,
                  nextRadius(e, vicinityRate(distance, e, step.vicinity), step.dt));
