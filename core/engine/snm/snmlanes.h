@@ -147,10 +147,10 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         eps[j] = rows.in<T>(step.epsRow[j], i);
         ratio[j] = distance[j] / eps[j];
     });
+    // t = y - w_i again, the same operations: cheaper than keeping 4 x legs values live.
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
         T t[4];
         unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
-        const T e = eps[j];
         const T c = bump(ratio[j]);
         const T keep = 1.0 - c;
         T f[4];
@@ -159,7 +159,7 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
             rows.put(step.wRow[j] + k, i, w[j][k] + step.rate * (c * t[k] + keep * f[k]));
         });
         rows.put(step.epsRow[j], i,
-                 nextRadius(e, vicinityRate(distance[j], e, step.vicinity), step.dt));
+                 nextRadius(eps[j], vicinityRate(distance[j], eps[j], step.vicinity), step.dt));
     });
 }
 
