@@ -43,6 +43,7 @@ add_library(gaitlab_core STATIC
     readout/gaitreadout.cpp readout/gaitreadout.h
     readout/gaitsweep.cpp readout/gaitsweep.h
     readout/perioddetector.cpp readout/perioddetector.h
+    readout/principalplane.cpp readout/principalplane.h
     readout/statecsv.cpp readout/statecsv.h
     robot/gaitadaptation.cpp robot/gaitadaptation.h
     robot/gaitdriver.cpp robot/gaitdriver.h

@@ -9,8 +9,6 @@
 #include <QScatterSeries>
 #include <QValueAxis>
 
-#include <Eigen/Eigenvalues>
-
 #include "chartstyle.h"
 #include "legpalette.h"
 #include "simulation.h"
@@ -134,12 +132,8 @@ void LimitCycleView::setProjection(Projection projection)
 QPointF LimitCycleView::project(const Vec4 &point) const
 {
     if (m_projection == Principal) {
-        double x = 0.0, y = 0.0;
-        for (int k = 0; k < kCpgDim; ++k) {
-            x += (point[k] - m_mean[k]) * m_axes[0][k];
-            y += (point[k] - m_mean[k]) * m_axes[1][k];
-        }
-        return {x, y};
+        const auto xy = m_plane.project(point);
+        return {xy[0], xy[1]};
     }
     const auto pair = kPairs[m_projection];
     return {point[pair[0]], point[pair[1]]};
@@ -156,32 +150,14 @@ void LimitCycleView::updatePrincipalAxes()
     const auto &trace = m_simulation->trace();
     const std::size_t n = std::min<std::size_t>(trace.size(), 3000);
     if (n < 8) {
-        m_mean = {};
-        m_axes = {Vec4{1, 0, 0, 0}, Vec4{0, 1, 0, 0}};
+        m_plane = {};
         return;
     }
-    Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+    std::vector<Vec4> recent;
+    recent.reserve(n);
     for (std::size_t i = trace.size() - n; i < trace.size(); ++i)
-        mean += Eigen::Map<const Eigen::Vector4d>(trace.at(i).y.data());
-    mean /= double(n);
-    Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
-    for (std::size_t i = trace.size() - n; i < trace.size(); ++i) {
-        const Eigen::Vector4d d = Eigen::Map<const Eigen::Vector4d>(trace.at(i).y.data()) - mean;
-        covariance += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(covariance);
-    for (int a = 0; a < 2; ++a) {
-        Eigen::Vector4d v = solver.eigenvectors().col(3 - a); // ascending eigenvalues
-        // A stable sign: the largest component positive, so the picture does not flip.
-        Eigen::Index largest = 0;
-        v.cwiseAbs().maxCoeff(&largest);
-        if (v[largest] < 0)
-            v = -v;
-        for (int k = 0; k < kCpgDim; ++k)
-            m_axes[a][k] = v[k];
-    }
-    for (int k = 0; k < kCpgDim; ++k)
-        m_mean[k] = mean[k];
+        recent.push_back(trace.at(i).y);
+    m_plane = PrincipalPlane::of(recent);
 }
 
 void LimitCycleView::refresh()

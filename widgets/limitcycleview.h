@@ -6,6 +6,7 @@
 #include <QPointer>
 
 #include "learnerstate.h"
+#include "principalplane.h"
 
 class QComboBox;
 class QLineSeries;
@@ -66,8 +67,7 @@ private:
 
     QPointer<Simulation> m_simulation;
     Projection m_projection = Principal;
-    gaitlab::Vec4 m_mean{};
-    std::array<gaitlab::Vec4, 2> m_axes{};
+    gaitlab::PrincipalPlane m_plane;
     QComboBox *m_selector = nullptr;
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;

@@ -4,7 +4,7 @@ add_library(gaitlab_figures STATIC
     figurechart.cpp figurechart.h
     figurepage.cpp figurepage.h
     framesnapshot.cpp framesnapshot.h
-    planeprojection.cpp planeprojection.h
+    planeprojection.h
     thesisfigures.cpp thesisfigures.h
     thesistable.cpp thesistable.h
 )
