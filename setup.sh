@@ -68,11 +68,15 @@ test)
         # -g1: line tables and function names, what a symbolised sanitizer report needs,
         # without the tracking of variable locations that full -g spends most of the
         # vectorised kernels' compile time on. The benchmarks never run here: not built.
+        # gold (binutils) links the hundred instrumented test programs in 60 % of the time.
         stage "sanitizer build" build/asan-build.log \
             build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_SANITIZE=ON \
-                -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGAITLAB_BUILD_BENCH=OFF
+                -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGAITLAB_BUILD_BENCH=OFF \
+                -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=gold
+        # The style check and the packaging tests run no instrumented code: the release stage
+        # has run them.
         stage "sanitizer ctest" build/asan-ctest.log \
-            ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
+            ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE "^(style|install)$"
         stage "fuzz build" build/fuzz-build.log \
             env CC=clang CXX=clang++ bash -c 'cmake -S . -B build-fuzz -G Ninja \
                 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \

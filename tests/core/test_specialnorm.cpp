@@ -60,7 +60,9 @@ TEST(SpecialNorm, MatsuokaCycleHasNormNearOne)
     EXPECT_TRUE(norm.metric().allFinite());
     // G is symmetric positive definite.
     EXPECT_NEAR((norm.metric() - norm.metric().transpose()).norm(), 0.0, 1e-9);
-    EXPECT_GT(norm.metric().eigenvalues().real().minCoeff(), 0.0);
+    // A Cholesky factor exists only for a positive definite matrix (and is far cheaper to
+    // compile than the general eigensolver, which took this file half a minute).
+    EXPECT_EQ(Eigen::LLT<Eigen::Matrix4d>(norm.metric()).info(), Eigen::Success);
     const MatsuokaParameters cpg = MatsuokaParameters::from(settings);
     Vec4 y = kMatsuokaInitialState;
     for (int i = 0; i < 3000; ++i)
