@@ -220,7 +220,15 @@ GAITLAB_LANE_INLINE LanePack absOf(LanePack x)
 }
 GAITLAB_LANE_INLINE LanePack sqrtOf(LanePack x)
 {
+#if defined(__AVX512F__)
+    // The same correctly rounded sqrt. In the SNM's AVX-512 loop GCC made the element loop two
+    // 256-bit square roots with their halves stored and the pack reloaded: 155 of its 1600
+    // instructions per eight lanes. The zero-masked form with every lane set is the one
+    // instruction; the plain intrinsic reads an undefined vector GCC 12 warns about.
+    return LanePack(_mm512_maskz_sqrt_pd(0xff, x.v));
+#else
     return eachElement(x, [](double e) GAITLAB_UNROLLED { return std::sqrt(e); });
+#endif
 }
 GAITLAB_LANE_INLINE LanePack powerOfTwo(LanePack kShifted)
 {
