@@ -69,10 +69,12 @@ test)
         # without the tracking of variable locations that full -g spends most of the
         # vectorised kernels' compile time on. The benchmarks never run here: not built.
         # gold (binutils) links the hundred instrumented test programs in 60 % of the time.
+        # No AVX2 kernels: the same source as the portable ones, which both sanitizers check
+        # here (the release stage compares all paths bit for bit).
         stage "sanitizer build" build/asan-build.log \
             build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_SANITIZE=ON \
                 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGAITLAB_BUILD_BENCH=OFF \
-                -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=gold
+                -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=gold -DGAITLAB_AVX2_KERNELS=OFF
         # The style check and the packaging tests run no instrumented code: the release stage
         # has run them.
         stage "sanitizer ctest" build/asan-ctest.log \

@@ -81,8 +81,13 @@ target_compile_options(gaitlab_core PRIVATE -Wall -Wextra)
 # g() become vector selects; both concern errno and FP exception flags, never a result.
 target_compile_options(gaitlab_core PRIVATE -fno-math-errno -fno-trapping-math)
 option(GAITLAB_MULTIVERSION "Build x86-64-v3/v4 clones of the lane kernels (GCC, x86-64)" ON)
+# Off only in the sanitizer stage of CI (setup.sh): see GAITLAB_NO_AVX2_KERNELS.
+option(GAITLAB_AVX2_KERNELS "Build the AVX2 path of the fused kernels (with GAITLAB_MULTIVERSION)" ON)
 if(GAITLAB_MULTIVERSION)
     target_compile_definitions(gaitlab_core PRIVATE GAITLAB_MULTIVERSION)
+    if(NOT GAITLAB_AVX2_KERNELS)
+        target_compile_definitions(gaitlab_core PRIVATE GAITLAB_NO_AVX2_KERNELS)
+    endif()
     # The AVX-512 lane loops are built for x86-64-v4 as whole files: GCC 12 vectorises the
     # comparisons of eight-lane packs only there, not in a target("...") function. They export
     # nothing but their entry points, which run only on a CPU with AVX-512 (kernelpath.h);

@@ -9,6 +9,15 @@ namespace gaitlab {
 
 namespace {
 
+#if defined(GAITLAB_TARGET_PATHS)
+bool cpuHasAvx2()
+{
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") &&
+           __builtin_cpu_supports("fma");
+}
+#endif
+
 std::atomic<KernelPath> &chosenPath()
 {
     static std::atomic<KernelPath> path{bestKernelPath()};
@@ -24,12 +33,14 @@ bool kernelPathSupported(KernelPath path)
         return true;
 #if defined(GAITLAB_TARGET_PATHS)
     case KernelPath::Avx2:
-        __builtin_cpu_init();
-        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") &&
-               __builtin_cpu_supports("fma");
+#if defined(GAITLAB_AVX2_KERNELS)
+        return cpuHasAvx2();
+#else
+        return false;
+#endif
     case KernelPath::Avx512:
         __builtin_cpu_init();
-        return kernelPathSupported(KernelPath::Avx2) && __builtin_cpu_supports("avx512f") &&
+        return cpuHasAvx2() && __builtin_cpu_supports("avx512f") &&
                __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
                __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 #endif

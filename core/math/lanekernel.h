@@ -28,9 +28,14 @@
 // one at run time (core/engine/kernelpath.h), so the program still runs on a CPU without
 // them. Put GAITLAB_TARGET_AVX2 before the x86-64-v3 (AVX2) build of a fused kernel; the
 // AVX-512 ones are whole files built for x86-64-v4 (core/CMakeLists.txt).
+// GAITLAB_NO_AVX2_KERNELS leaves the AVX2 build out (the sanitizer stage of CI: it is the
+// portable kernels' source again, checked there, and was a third of the kernels' compile).
 #if defined(GAITLAB_MULTIVERSION) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define GAITLAB_TARGET_PATHS 1
+#if !defined(GAITLAB_NO_AVX2_KERNELS)
+#define GAITLAB_AVX2_KERNELS 1
 #define GAITLAB_TARGET_AVX2 __attribute__((target("arch=x86-64-v3")))
+#endif
 #endif
 
 // Put before a helper that a GAITLAB_LANE_KERNEL calls per lane block: inlined into each

@@ -38,12 +38,14 @@ template <int kPairs> void stepPlmPortable(const PlmStepInput &input, BlockRows 
 {
     stepPlmByLane<kPairs>(input, rows, n);
 }
-#if defined(GAITLAB_TARGET_PATHS)
+#if defined(GAITLAB_AVX2_KERNELS)
 template <int kPairs>
 GAITLAB_TARGET_AVX2 void stepPlmAvx2(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
     stepPlmByLane<kPairs>(input, rows, n);
 }
+#endif
+#if defined(GAITLAB_TARGET_PATHS)
 // The AVX-512 build: the lane loop is in its own file, built for x86-64-v4 as a whole.
 template <int kPairs> void stepPlmAvx512(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
@@ -57,6 +59,8 @@ template <int kPairs> PlmBlockKernel forPath(KernelPath path)
 #if defined(GAITLAB_TARGET_PATHS)
     if (path == KernelPath::Avx512)
         return &stepPlmAvx512<kPairs>;
+#endif
+#if defined(GAITLAB_AVX2_KERNELS)
     if (path == KernelPath::Avx2)
         return &stepPlmAvx2<kPairs>;
 #endif

@@ -23,7 +23,7 @@ template <int kLegs> void stepSnmPortable(const SnmStepInput &input, BlockRows r
 {
     stepSnmByLane<kLegs>(input, rows, n);
 }
-#if defined(GAITLAB_TARGET_PATHS)
+#if defined(GAITLAB_AVX2_KERNELS)
 template <int kLegs>
 GAITLAB_TARGET_AVX2 void stepSnmAvx2(const SnmStepInput &input, BlockRows rows, std::size_t n)
 {
@@ -36,6 +36,8 @@ template <int kLegs> SnmBlockKernel forPath(bool allLegs, KernelPath path)
 #if defined(GAITLAB_TARGET_PATHS)
     if (path == KernelPath::Avx512) // its own file, built for x86-64-v4 as a whole
         return snmBlockKernelAvx512(kLegs, allLegs);
+#endif
+#if defined(GAITLAB_AVX2_KERNELS)
     if (path == KernelPath::Avx2)
         return &stepSnmAvx2<kLegs>;
 #endif
