@@ -153,11 +153,10 @@ void LimitCycleView::updatePrincipalAxes()
         m_plane = {};
         return;
     }
-    std::vector<Vec4> recent;
-    recent.reserve(n);
+    m_recentStates.clear(); // keeps its capacity: no allocation per refresh
     for (std::size_t i = trace.size() - n; i < trace.size(); ++i)
-        recent.push_back(trace.at(i).y);
-    m_plane = PrincipalPlane::of(recent);
+        m_recentStates.push_back(trace.at(i).y);
+    m_plane = PrincipalPlane::of(m_recentStates);
 }
 
 void LimitCycleView::refresh()

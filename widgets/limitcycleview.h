@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "chartview.h"
 #include <QPointer>
@@ -68,6 +69,7 @@ private:
     QPointer<Simulation> m_simulation;
     Projection m_projection = Principal;
     gaitlab::PrincipalPlane m_plane;
+    std::vector<gaitlab::Vec4> m_recentStates; // the states the plane is fitted to
     QComboBox *m_selector = nullptr;
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;

@@ -42,8 +42,7 @@ TEST(PrincipalPlane, FindsThePlaneOfAnEllipseLargestAxisFirst)
     const PrincipalPlane plane = PrincipalPlane::of(tiltedEllipse(centre, u, v));
     for (int k = 0; k < kCpgDim; ++k)
         EXPECT_NEAR(plane.mean[k], centre[k], 1e-12);
-    // Up to sign the axes are u and v, in that order; the sign puts the largest component
-    // positive, which for u's equal components is the first one.
+    // Up to sign the axes are u and v, in that order (the sign rule has its own test).
     EXPECT_NEAR(std::fabs(dot(plane.axes[0], u)), 1.0, 1e-9);
     EXPECT_NEAR(std::fabs(dot(plane.axes[1], v)), 1.0, 1e-9);
     EXPECT_NEAR(dot(plane.axes[0], plane.axes[1]), 0.0, 1e-9);
