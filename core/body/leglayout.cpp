@@ -2,42 +2,9 @@
 
 namespace gaitlab {
 
-LegLayout::LegLayout(int pairs) : m_pairs(pairs)
-{
-    // Ranks of the pairs in leg order: front, hind, then the middle ones from front to hind.
-    std::array<int, kMaxPairs> pairRank{};
-    pairRank[0] = pairs - 1;
-    pairRank[1] = 0;
-    for (int p = 2; p < pairs; ++p)
-        pairRank[p] = pairs - p;
-    for (int p = 0; p < pairs; ++p)
-        for (int s = 0; s < 2; ++s) {
-            const int leg = 2 * p + s;
-            m_legs[leg] = Leg{s == 0 ? Side::Left : Side::Right, pairRank[p]};
-            m_index[s][pairRank[p]] = leg;
-        }
-}
-
-LegLayout LegLayout::symmetric(int pairs)
-{
-    return LegLayout(pairs >= kMinPairs && pairs <= kMaxPairs ? pairs : 3);
-}
-
 std::string LegLayout::legCountRange()
 {
     return "legs must be 4, 6 or 8";
-}
-
-int LegLayout::posterior(int leg) const
-{
-    const Leg &l = m_legs[leg];
-    return l.rank > 0 ? legAt(l.side, l.rank - 1) : -1;
-}
-
-int LegLayout::anterior(int leg) const
-{
-    const Leg &l = m_legs[leg];
-    return l.rank + 1 < m_pairs ? legAt(l.side, l.rank + 1) : -1;
 }
 
 int LegLayout::reference(LegMask failed) const

@@ -38,8 +38,11 @@ public:
 
     // The symmetric body of `pairs` pairs; pairs outside [2, 4] give the hexapod (callers
     // validate with validLegCount first).
-    static LegLayout symmetric(int pairs);
-    static LegLayout hexapod() { return symmetric(3); }
+    static constexpr LegLayout symmetric(int pairs)
+    {
+        return LegLayout(pairs >= kMinPairs && pairs <= kMaxPairs ? pairs : 3);
+    }
+    static constexpr LegLayout hexapod() { return symmetric(3); }
     static constexpr bool validLegCount(int legs)
     {
         return legs % 2 == 0 && legs / 2 >= kMinPairs && legs / 2 <= kMaxPairs;
@@ -47,22 +50,34 @@ public:
     // "legs must be 4, 6 or 8" when not.
     static std::string legCountRange();
 
-    int count() const { return 2 * m_pairs; }
-    int pairs() const { return m_pairs; }
-    const Leg &operator[](int leg) const { return m_legs[leg]; }
-    Side side(int leg) const { return m_legs[leg].side; }
-    int rank(int leg) const { return m_legs[leg].rank; }
-    bool isLeft(int leg) const { return m_legs[leg].side == Side::Left; }
+    constexpr int count() const { return 2 * m_pairs; }
+    constexpr int pairs() const { return m_pairs; }
+    constexpr const Leg &operator[](int leg) const { return m_legs[leg]; }
+    constexpr Side side(int leg) const { return m_legs[leg].side; }
+    constexpr int rank(int leg) const { return m_legs[leg].rank; }
+    constexpr bool isLeft(int leg) const { return m_legs[leg].side == Side::Left; }
 
     // The leg at a side and rank.
-    int legAt(Side side, int rank) const { return m_index[static_cast<int>(side)][rank]; }
+    constexpr int legAt(Side side, int rank) const { return m_index[static_cast<int>(side)][rank]; }
     // The leg of the same rank on the other side (1 <-> 2, 3 <-> 4, ...).
-    int contralateral(int leg) const { return leg ^ 1; }
+    constexpr int contralateral(int leg) const { return leg ^ 1; }
     // The neighbours along one side, or -1 at the end of the chain.
-    int posterior(int leg) const;
-    int anterior(int leg) const;
+    constexpr int posterior(int leg) const
+    {
+        return rank(leg) > 0 ? legAt(side(leg), rank(leg) - 1) : -1;
+    }
+    constexpr int anterior(int leg) const
+    {
+        return rank(leg) + 1 < m_pairs ? legAt(side(leg), rank(leg) + 1) : -1;
+    }
     // The rank of the hub of a side's PLM chain (SPEC §12): floor(k / 2).
-    int hubRank() const { return m_pairs / 2; }
+    constexpr int hubRank() const { return m_pairs / 2; }
+    // The next leg along the side towards the hub, -1 for the hub: a leg's PLM neighbour when
+    // every leg works (phaseCouplings finds it across failed ones).
+    constexpr int towardsHub(int leg) const
+    {
+        return rank(leg) < hubRank() ? anterior(leg) : rank(leg) > hubRank() ? posterior(leg) : -1;
+    }
 
     // The leg phases are measured against: the hind right (leg 4) unless it failed, then the
     // first working leg from the hind pair forwards, right before left; -1 if all failed.
@@ -80,7 +95,18 @@ public:
     bool operator!=(const LegLayout &other) const { return m_pairs != other.m_pairs; }
 
 private:
-    explicit LegLayout(int pairs);
+    explicit constexpr LegLayout(int pairs) : m_pairs(pairs)
+    {
+        // Ranks of the pairs in leg order: front, hind, then the middle ones from front to hind.
+        for (int p = 0; p < pairs; ++p) {
+            const int pairRank = p == 0 ? pairs - 1 : p == 1 ? 0 : pairs - p;
+            for (int s = 0; s < 2; ++s) {
+                const int leg = 2 * p + s;
+                m_legs[leg] = Leg{s == 0 ? Side::Left : Side::Right, pairRank};
+                m_index[s][pairRank] = leg;
+            }
+        }
+    }
 
     int m_pairs = 3;
     std::array<Leg, kMaxLegs> m_legs{};

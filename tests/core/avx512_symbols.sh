@@ -16,7 +16,7 @@ entries=0
 while read -r type name; do
     case "$type" in
     T)
-        if [[ "$name" =~ ^gaitlab::(plmLanesAvx512\(int\)|snmBlockKernelAvx512\(int, bool\))$ ]]; then
+        if [[ "$name" =~ ^gaitlab::(plmLanesAvx512\(int, bool\)|snmBlockKernelAvx512\(int, bool\))$ ]]; then
             entries=$((entries + 1))
         else
             echo "exported by an AVX-512 object: $type $name"

@@ -99,6 +99,30 @@ TEST(PhaseCouplings, SixLegsAreEquations30To38)
     }
 }
 
+// The AVX-512 PLM kernel of a whole body takes each leg's neighbour from towardsHub at compile
+// time (plmlanes.h); it must be the one phaseCouplings finds.
+TEST(PhaseCouplings, AWholeBodysNeighbourIsTheNextLegTowardsTheHub)
+{
+    static_assert(LegLayout::hexapod().towardsHub(0) == 4, "front left -> middle left");
+    static_assert(LegLayout::hexapod().towardsHub(4) == -1, "middle left is the hub");
+    for (int pairs : {2, 3, 4}) {
+        const LegLayout legs = LegLayout::symmetric(pairs);
+        const PhaseCouplings c = phaseCouplings(legs, {1.0, kPi}, {});
+        int hubs = 0;
+        for (int leg = 0; leg < legs.count(); ++leg) {
+            EXPECT_EQ(legs.towardsHub(leg), c[leg].neighbour) << pairs << " pairs, leg " << leg;
+            hubs += legs.towardsHub(leg) < 0;
+        }
+        EXPECT_EQ(hubs, 2) << "one hub per side";
+    }
+    // The octopod's chain: hind -> hind middle -> front middle (the hub) <- front.
+    const LegLayout octopod = LegLayout::symmetric(4);
+    EXPECT_EQ(octopod.towardsHub(2), 6);
+    EXPECT_EQ(octopod.towardsHub(6), 4);
+    EXPECT_EQ(octopod.towardsHub(0), 4);
+    EXPECT_EQ(octopod.towardsHub(4), -1);
+}
+
 TEST(PhaseCouplings, AFailedHubHandsOverAndNeighboursCoupleAcrossTheGap)
 {
     const LegLayout legs = LegLayout::hexapod();

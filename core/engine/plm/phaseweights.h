@@ -56,5 +56,11 @@ GAITLAB_LANE_INLINE T phaseWeightStep(T m, T twinTerm, T chainTerm, double rate)
 {
     return wrapPhase(m + rate * (twinTerm - chainTerm));
 }
+// The hub's step, which has no chain term: phaseWeightStep with the +0 chain term a hub gets
+// there (g(m - m) - 0, gated), bit for bit, since twinTerm - +0 is twinTerm, -0 included.
+template <typename T> GAITLAB_LANE_INLINE T hubWeightStep(T m, T twinTerm, double rate)
+{
+    return wrapPhase(m + rate * twinTerm);
+}
 
 } // namespace gaitlab

@@ -49,7 +49,7 @@ GAITLAB_TARGET_AVX2 void stepPlmAvx2(const PlmStepInput &input, BlockRows rows, 
 // The AVX-512 build: the lane loop is in its own file, built for x86-64-v4 as a whole.
 template <int kPairs> void stepPlmAvx512(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
-    plmLanesAvx512(kPairs)(input, rows, n);
+    plmLanesAvx512(kPairs, input.failed.none())(input, rows, n);
     keepFrozenLegs<kPairs>(input, rows, n);
 }
 #endif

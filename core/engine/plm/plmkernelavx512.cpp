@@ -18,9 +18,10 @@ namespace {
 // legs, plmlanes.h) are taken with the rest of the step of these eight: their chains then
 // overlap its wide part instead of holding up the exps. The lanes after the last full eight
 // one at a time, with the same operations.
-template <int kPairs> void runLanes(const PlmStepInput &input, BlockRows rows, std::size_t n)
+template <int kPairs, bool kWholeBody>
+void runLanes(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
-    const PlmStep<kPairs> step(input);
+    const PlmStep<kPairs, kWholeBody> step(input);
     constexpr std::size_t kWidth = LanePack::kWidth;
     std::size_t i = 0;
     if (n >= kWidth) {
@@ -44,13 +45,13 @@ template <int kPairs> void runLanes(const PlmStepInput &input, BlockRows rows, s
 
 } // namespace
 
-PlmBlockKernel plmLanesAvx512(int pairs)
+PlmBlockKernel plmLanesAvx512(int pairs, bool wholeBody)
 {
     if (pairs == 2)
-        return &runLanes<2>;
+        return wholeBody ? &runLanes<2, true> : &runLanes<2, false>;
     if (pairs == 4)
-        return &runLanes<4>;
-    return &runLanes<3>;
+        return wholeBody ? &runLanes<4, true> : &runLanes<4, false>;
+    return wholeBody ? &runLanes<3, true> : &runLanes<3, false>;
 }
 
 } // namespace gaitlab

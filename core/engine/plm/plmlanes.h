@@ -38,10 +38,14 @@ namespace gaitlab {
 // The lane-invariant values of one step, with the couplings resolved (SPEC §12). The twin of
 // leg l is l ^ 1 (LegLayout::contralateral), so a pair is legs 2q, 2q + 1. A missing term
 // becomes an exact zero (see phaseWeightStep), not a select: GCC does not vectorise a select
-// on a loop-invariant condition here. Frozen legs are copied after the pass.
-template <int kPairs> struct PlmStep
+// on a loop-invariant condition here. Frozen legs are copied after the pass. kWholeBody: every
+// leg works, so each leg's neighbour is a constant (LegLayout::towardsHub) and the hubs have
+// no chain term at all, where the general step reads the neighbour's row at a run-time offset
+// and computes the hubs' zero (AVX-512 kernel 4-7 % faster, measured for 4, 6, 8 legs).
+template <int kPairs, bool kWholeBody = false> struct PlmStep
 {
     static constexpr int kLegs = 2 * kPairs;
+    static constexpr LegLayout kBody = LegLayout::symmetric(kPairs);
 
     GAITLAB_LANE_INLINE explicit PlmStep(const PlmStepInput &input)
         : dt(input.settings->dt), minusEpsPhase(-input.settings->epsPhase),
@@ -80,10 +84,11 @@ template <int kPairs> struct PlmStep
 // exps start as soon as a pack does instead of after two chains of their own.
 
 // Training signal w_sig, eps_sig (Eq. 39-43); returns the exponent of the new s (Eq. 44).
-template <typename T, int kPairs>
-GAITLAB_LANE_INLINE T plmSignalPart(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i)
+template <typename T, int kPairs, bool kWholeBody>
+GAITLAB_LANE_INLINE T plmSignalPart(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
+                                    std::size_t i)
 {
-    static constexpr PlmComponents c(PlmStep<kPairs>::kLegs);
+    static constexpr PlmComponents c(PlmStep<kPairs, kWholeBody>::kLegs);
     using B = PhaseLearnerBatch;
     T y[4], yNext[4], wSig[4], wSigNext[4], epsSigNext;
     rows.in4(B::kY, i, y);
@@ -97,11 +102,11 @@ GAITLAB_LANE_INLINE T plmSignalPart(const PlmStep<kPairs> &step, BlockRows rows,
 }
 
 // The exponents of every leg's p_i^m = exp(-eps_phase g(m_i - phi_hat)^2) (Eq. 49).
-template <typename T, int kPairs>
-GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i,
-                                         T (&e)[2 * kPairs + 1])
+template <typename T, int kPairs, bool kWholeBody>
+GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
+                                         std::size_t i, T (&e)[2 * kPairs + 1])
 {
-    constexpr int kLegs = PlmStep<kPairs>::kLegs;
+    constexpr int kLegs = PlmStep<kPairs, kWholeBody>::kLegs;
     static constexpr PlmComponents c(kLegs);
     const T phiHat = foldedPhase(rows.in<T>(c.p, i));
     unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
@@ -111,11 +116,11 @@ GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs> &step, BlockRows 
 
 // The rest of the step: the exps of e (the legs' and s), the weights on the limit cycle, the
 // weights within the phase and the phase learner.
-template <typename T, int kPairs>
-GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i,
-                                    T (&e)[2 * kPairs + 1])
+template <typename T, int kPairs, bool kWholeBody>
+GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
+                                    std::size_t i, T (&e)[2 * kPairs + 1])
 {
-    constexpr int kLegs = PlmStep<kPairs>::kLegs;
+    constexpr int kLegs = PlmStep<kPairs, kWholeBody>::kLegs;
     static constexpr PlmComponents c(kLegs);
     using B = PhaseLearnerBatch;
     T y[4], m[kLegs];
@@ -143,10 +148,22 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows,
         const T twinTerm[2] = {step.twinStrength[left] * dLeft * gate,
                                step.twinStrength[right] * dRight * gate};
         unrolled<2>([&](auto side) GAITLAB_UNROLLED {
-            const int l = 2 * q + side;
-            const T d = chainDifference(m[l], rows.in<T>(step.neighbourRow[l], i), step.offset[l]);
-            const T chainTerm = d * offsetGate(d);
-            rows.put(c.m + l, i, phaseWeightStep(m[l], twinTerm[side], chainTerm, step.phaseRate));
+            constexpr int l = 2 * q + side;
+            constexpr int neighbour = PlmStep<kPairs, kWholeBody>::kBody.towardsHub(l);
+            if constexpr (kWholeBody && neighbour < 0) {
+                rows.put(c.m + l, i, hubWeightStep(m[l], twinTerm[side], step.phaseRate));
+            } else {
+                const T other = [&]() GAITLAB_UNROLLED {
+                    if constexpr (kWholeBody)
+                        return m[neighbour];
+                    else
+                        return rows.in<T>(step.neighbourRow[l], i);
+                }();
+                const T d = chainDifference(m[l], other, step.offset[l]);
+                const T chainTerm = d * offsetGate(d);
+                rows.put(c.m + l, i,
+                         phaseWeightStep(m[l], twinTerm[side], chainTerm, step.phaseRate));
+            }
         });
     });
 
@@ -165,8 +182,9 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs> &step, BlockRows rows,
 }
 
 // One whole PLM step of lane i (T = double) or of lanes i to i + 7 (T = LanePack).
-template <typename T, int kPairs>
-GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs> &step, BlockRows rows, std::size_t i)
+template <typename T, int kPairs, bool kWholeBody>
+GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
+                                      std::size_t i)
 {
     T e[2 * kPairs + 1];
     e[2 * kPairs] = plmSignalPart<T>(step, rows, i);
@@ -175,7 +193,8 @@ GAITLAB_LANE_INLINE void stepPlmLanes(const PlmStep<kPairs> &step, BlockRows row
 }
 
 // The AVX-512 lane loop for a body of `pairs` pairs (plmkernelavx512.cpp): the step of
-// lanes [0, n) of a block, eight at a time, without keeping the frozen legs.
-PlmBlockKernel plmLanesAvx512(int pairs);
+// lanes [0, n) of a block, eight at a time, without keeping the frozen legs; wholeBody when no
+// leg has failed (PlmStep).
+PlmBlockKernel plmLanesAvx512(int pairs, bool wholeBody);
 
 } // namespace gaitlab
