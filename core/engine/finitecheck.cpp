@@ -35,11 +35,14 @@ bool allFinite(const LaneBuffer &lanes, std::size_t begin, std::size_t end)
         total += all[k];
     tail = packs * kWidth;
 #endif
-    for (int c = 0; c < components; ++c) {
-        const double *row = lanes.next(c, begin);
-        for (std::size_t i = tail; i < n; ++i)
-            total += row[i];
-    }
+    // Only a block with a tail: the pass over every row with nothing to add took a third of
+    // the check's time in the PLM step (perf), though little in the kernel benchmark.
+    if (tail < n)
+        for (int c = 0; c < components; ++c) {
+            const double *row = lanes.next(c, begin);
+            for (std::size_t i = tail; i < n; ++i)
+                total += row[i];
+        }
     return total - total == 0.0;
 }
 
