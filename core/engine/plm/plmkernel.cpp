@@ -13,6 +13,8 @@ namespace {
 // coupling at all.
 template <int kPairs> void keepFrozenLegs(const PlmStepInput &input, BlockRows rows, std::size_t n)
 {
+    if (input.failed.none())
+        return; // every leg has a coupling (phaseCouplings)
     for (int l = 0; l < 2 * kPairs; ++l) {
         const PhaseCoupling &coupling = (*input.couplings)[l];
         if (input.failed[l])
