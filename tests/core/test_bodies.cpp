@@ -107,11 +107,16 @@ TEST(PhaseCouplings, AWholeBodysNeighbourIsTheNextLegTowardsTheHub)
     static_assert(LegLayout::hexapod().towardsHub(4) == -1, "middle left is the hub");
     for (int pairs : {2, 3, 4}) {
         const LegLayout legs = LegLayout::symmetric(pairs);
-        const PhaseCouplings c = phaseCouplings(legs, {1.0, kPi}, {});
+        const double dphi = 1.0, theta = 2.0;
+        const PhaseCouplings c = phaseCouplings(legs, {dphi, theta}, {});
         int hubs = 0;
         for (int leg = 0; leg < legs.count(); ++leg) {
             EXPECT_EQ(legs.towardsHub(leg), c[leg].neighbour) << pairs << " pairs, leg " << leg;
             hubs += legs.towardsHub(leg) < 0;
+            // The kernel also keeps one shift per side and one offset per side of the hub.
+            EXPECT_EQ(c[leg].shift, legs.isLeft(leg) ? theta - kPi : kPi - theta);
+            if (legs.towardsHub(leg) >= 0)
+                EXPECT_EQ(c[leg].offset, legs.rank(leg) < legs.hubRank() ? -dphi : dphi);
         }
         EXPECT_EQ(hubs, 2) << "one hub per side";
     }
