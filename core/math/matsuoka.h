@@ -23,20 +23,43 @@ struct MatsuokaParameters
 
 constexpr Vec4 kMatsuokaInitialState{0.1, 0.0, 0.0, 0.0};
 
-// One explicit Euler step of one oscillator.
-inline void matsuokaStep(double &u1, double &u2, double &v1, double &v2,
-                         const MatsuokaParameters &cpg, double dt)
+// x / d, computed as x * (1 / d) when 1 / d is a double exactly (d a power of two, as the
+// thesis's tau = 0.5 and gamma = 0.25 are): both are the one correctly rounded value of x / d,
+// so the bits are the same, and a multiply takes a fraction of a division's time.
+template <bool kByInverse> struct Quotient
+{
+    double d;
+    double inverse;
+    double operator()(double x) const { return kByInverse ? x * inverse : x / d; }
+};
+
+// Whether 1 / d is exact: d a normal power of two whose inverse is normal too.
+bool hasExactInverse(double d);
+
+// One explicit Euler step of one oscillator, dividing by gamma and tau with overGamma, overTau.
+template <bool kByInverse>
+inline void matsuokaStepBy(double &u1, double &u2, double &v1, double &v2,
+                           const MatsuokaParameters &cpg, double dt, Quotient<kByInverse> overGamma,
+                           Quotient<kByInverse> overTau)
 {
     const double h1 = u1 > 0.0 ? u1 : 0.0;
     const double h2 = u2 > 0.0 ? u2 : 0.0;
-    const double du1 = (-u1 - cpg.alpha * h2 - cpg.beta * v1 + 1.0) / cpg.gamma;
-    const double du2 = (-u2 - cpg.alpha * h1 - cpg.beta * v2 + 1.0) / cpg.gamma;
-    const double dv1 = (h1 - v1) / cpg.tau;
-    const double dv2 = (h2 - v2) / cpg.tau;
+    const double du1 = overGamma(-u1 - cpg.alpha * h2 - cpg.beta * v1 + 1.0);
+    const double du2 = overGamma(-u2 - cpg.alpha * h1 - cpg.beta * v2 + 1.0);
+    const double dv1 = overTau(h1 - v1);
+    const double dv2 = overTau(h2 - v2);
     u1 += dt * du1;
     u2 += dt * du2;
     v1 += dt * dv1;
     v2 += dt * dv2;
+}
+
+// One explicit Euler step of one oscillator.
+inline void matsuokaStep(double &u1, double &u2, double &v1, double &v2,
+                         const MatsuokaParameters &cpg, double dt)
+{
+    matsuokaStepBy(u1, u2, v1, v2, cpg, dt, Quotient<false>{cpg.gamma, 0.0},
+                   Quotient<false>{cpg.tau, 0.0});
 }
 
 inline Vec4 matsuokaStep(Vec4 y, const MatsuokaParameters &cpg, double dt)
