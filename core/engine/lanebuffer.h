@@ -18,7 +18,9 @@ namespace gaitlab {
 //
 // Double buffered: a step reads only cur() and writes every component of next(), which is how
 // "every update of one step uses the values from the start of that step" is kept; commit()
-// swaps. Lanes past lanes() in the last block are padding: always 0, never stepped.
+// swaps. Lanes past lanes() in the last block are padding, not state: nothing reads them, and
+// the AVX-512 kernels step them with the last lanes' pack (one pack costs less than the
+// lanes one at a time), so they hold whatever that gives.
 class LaneBuffer
 {
 public:

@@ -11,19 +11,21 @@ namespace gaitlab {
 
 namespace {
 
-// Eight lanes per iteration (LanePack); the lanes after the last full eight one at a time,
-// with the same operations. kAllLegs: the rows are constants (SnmStepInput::allLegs), so every
-// access is the block's base plus an offset, where run-time rows each want a pointer of their
-// own, more than the core has registers for.
+// Eight lanes per iteration (LanePack); lanes past n in the last eight are the block's padding
+// (LaneBuffer), stepped with the rest and their values unused, as in plmkernelavx512.cpp.
+// kAllLegs: the rows are constants (SnmStepInput::allLegs), so every access is the block's
+// base plus an offset, where run-time rows each want a pointer of their own, more than the
+// core has registers for.
 template <int kLegs, bool kAllLegs>
 void runLanes(const SnmStepInput &input, BlockRows rows, std::size_t n)
 {
     const SnmStep<kLegs, kAllLegs> step(input);
-    std::size_t i = 0;
-    for (; i + LanePack::kWidth <= n; i += LanePack::kWidth)
+    if (n == 1) { // a single learner (the window's): one lane's operations cost less than a pack
+        stepSnmLanes<double>(step, rows, 0);
+        return;
+    }
+    for (std::size_t i = 0; i < n; i += LanePack::kWidth)
         stepSnmLanes<LanePack>(step, rows, i);
-    for (; i < n; ++i)
-        stepSnmLanes<double>(step, rows, i);
 }
 
 // With constant rows only for whole bodies: a working-leg count that is not one has lost
