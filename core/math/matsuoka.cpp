@@ -1,20 +1,8 @@
 #include "matsuoka.h"
 
-#include <cmath>
-#include <cstdint>
-#include <cstring>
-
 #include "lanekernel.h"
 
 namespace gaitlab {
-
-bool hasExactInverse(double d)
-{
-    std::uint64_t bits;
-    std::memcpy(&bits, &d, sizeof bits);
-    const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
-    return fraction == 0 && std::isnormal(d) && std::isnormal(1.0 / d);
-}
 
 namespace {
 

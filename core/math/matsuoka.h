@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 #include "constants.h"
 #include "settings.h"
@@ -33,8 +36,15 @@ template <bool kByInverse> struct Quotient
     double operator()(double x) const { return kByInverse ? x * inverse : x / d; }
 };
 
-// Whether 1 / d is exact: d a normal power of two whose inverse is normal too.
-bool hasExactInverse(double d);
+// Whether 1 / d is exact: d a normal power of two whose inverse is normal too. Inline: the CPG
+// pass asks at every step.
+inline bool hasExactInverse(double d)
+{
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
+    return fraction == 0 && std::isnormal(d) && std::isnormal(1.0 / d);
+}
 
 // One explicit Euler step of one oscillator, dividing by gamma and tau with overGamma, overTau.
 template <bool kByInverse>
