@@ -7,6 +7,9 @@
 
 namespace gaitlab {
 
+// The Horner steps of deterministicExps (its Taylor series is of degree 12).
+constexpr int kExpHornerSteps = 12;
+
 namespace detail {
 // One Horner step of every chain, p = p r + c, before the next step of any.
 template <typename T, int K>
@@ -22,7 +25,12 @@ GAITLAB_LANE_INLINE void hornerSteps(T (&p)[K], const T (&r)[K], double c)
 // keep the floating-point units busy where one chain would leave them waiting. T is double or
 // LanePack (lanepack.h); every value goes through the same operations, so the bits are the
 // same however many are taken together.
-template <typename T, int K> GAITLAB_LANE_INLINE void deterministicExps(T (&x)[K])
+//
+// deterministicExps(x, between) calls between(step) after Horner step 0, 1, ..., 11 of every
+// chain (step a compile-time constant). Work that does not need the exps, placed there, runs
+// in the cycles in which the chains wait on their latency, instead of waiting behind them.
+template <typename T, int K, typename Between>
+GAITLAB_LANE_INLINE void deterministicExps(T (&x)[K], Between &&between)
 {
     constexpr double log2e = 1.4426950408889634074;
     constexpr double ln2Hi = 6.93147180369123816490e-01;
@@ -40,19 +48,18 @@ template <typename T, int K> GAITLAB_LANE_INLINE void deterministicExps(T (&x)[K
         p[j] = T(1.0 / 479001600.0);
     });
     // Taylor series to degree 12 on |r| <= ln2/2: truncation below 1e-16.
-    detail::hornerSteps(p, r, 1.0 / 39916800.0);
-    detail::hornerSteps(p, r, 1.0 / 3628800.0);
-    detail::hornerSteps(p, r, 1.0 / 362880.0);
-    detail::hornerSteps(p, r, 1.0 / 40320.0);
-    detail::hornerSteps(p, r, 1.0 / 5040.0);
-    detail::hornerSteps(p, r, 1.0 / 720.0);
-    detail::hornerSteps(p, r, 1.0 / 120.0);
-    detail::hornerSteps(p, r, 1.0 / 24.0);
-    detail::hornerSteps(p, r, 1.0 / 6.0);
-    detail::hornerSteps(p, r, 0.5);
-    detail::hornerSteps(p, r, 1.0);
-    detail::hornerSteps(p, r, 1.0);
+    constexpr double kCoefficients[kExpHornerSteps] = {
+        1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0,
+        1.0 / 120.0,      1.0 / 24.0,      1.0 / 6.0,      0.5,           1.0,          1.0};
+    unrolled<kExpHornerSteps>([&](auto step) GAITLAB_UNROLLED {
+        detail::hornerSteps(p, r, kCoefficients[step]);
+        between(step);
+    });
     unrolled<K>([&](auto j) GAITLAB_UNROLLED { x[j] = p[j] * powerOfTwo(kShifted[j]); });
+}
+template <typename T, int K> GAITLAB_LANE_INLINE void deterministicExps(T (&x)[K])
+{
+    deterministicExps(x, [](auto) GAITLAB_UNROLLED {});
 }
 
 // exp() written out in plain IEEE arithmetic. Two reasons: the same expression gives the

@@ -11,9 +11,10 @@
 // Why it is fast: a lane needs 2k + 1 exps (one per leg, Eq. 49, and s, Eq. 44), each a
 // chain of ~14 dependent operations. They are taken together (deterministicExps), one step of
 // every chain before the next, so the core works on 2k + 1 chains at once instead of waiting
-// on one: that interleaving is the single largest saving. The body of `pairs` pairs is a
-// template argument, so the loops over legs unroll, the exps stay in registers and every row
-// offset is a constant.
+// on one: that interleaving is the single largest saving. The parts that need no exp go
+// between the chains' steps (plmLegPart). The body of `pairs` pairs is a template argument,
+// so the loops over legs unroll, the exps stay in registers and every row offset is a
+// constant.
 //
 // Included by plmkernel.cpp (portable, AVX2) and plmkernelavx512.cpp (AVX-512): everything
 // here is always inlined (GAITLAB_LANE_INLINE, the constructors too), so the AVX-512 build of it
@@ -126,34 +127,29 @@ GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs, kWholeBody> &step
 }
 
 // The rest of the step: the exps of e (the legs' and s), the weights on the limit cycle, the
-// weights within the phase and the phase learner.
+// weights within the phase and the phase learner. Only the weights on the limit cycle need the
+// exps; the weights within the phase and the phase learner read only the lane's state, so they
+// are placed between the exps' Horner steps (deterministicExps' `between`): their operations
+// then fill the cycles in which the exp chains wait, where after the exps they waited behind
+// them (AVX-512 kernel per block of 64 lanes, 4 / 6 / 8 legs: 522 -> 456, 659 -> 610,
+// 835 -> 791 ns; which steps the parts go to moved it by no more than the noise).
 template <typename T, int kPairs, bool kWholeBody>
 GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
                                     std::size_t i, T (&e)[2 * kPairs + 1])
 {
-    constexpr int kLegs = PlmStep<kPairs, kWholeBody>::kLegs;
+    using Step = PlmStep<kPairs, kWholeBody>;
+    constexpr int kLegs = Step::kLegs;
     static constexpr PlmComponents c(kLegs);
     using B = PhaseLearnerBatch;
     T y[4], m[kLegs];
     rows.in4(B::kY, i, y);
     unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED { m[l] = rows.in<T>(c.m + l, i); });
-    deterministicExps(e);
-
-    // Weights on the limit cycle (Eq. 50), gated by "started" (E6); failed legs stay.
     const T started = rows.in<T>(c.started, i);
-    unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
-        const T k = step.dt * (started * e[l]);
-        unrolled<4>([&](auto d) GAITLAB_UNROLLED {
-            const T w = rows.in<T>(B::wComponent(l, d), i);
-            rows.put(B::wComponent(l, d), i, cycleWeightStep(w, y[d], k));
-        });
-    });
 
-    // Weights within the phase (Eq. 30-38). A pair's repulsion gate is computed once: the
+    // Weights within the phase (Eq. 30-38) of pair q. Its repulsion gate is computed once: the
     // twins' differences are each other's negation, so |d| and the gate are equal.
-    unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED {
+    const auto phaseWeightsOfPair = [&](auto q) GAITLAB_UNROLLED {
         constexpr int left = 2 * q, right = 2 * q + 1;
-        using Step = PlmStep<kPairs, kWholeBody>;
         constexpr int leftSource = Step::twinSource(left), rightSource = Step::twinSource(right);
         const T dLeft = twinDifference(m[left], m[right], step.shift[leftSource]);
         const T dRight = twinDifference(m[right], m[left], step.shift[rightSource]);
@@ -178,20 +174,44 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, Blo
                          phaseWeightStep(m[l], twinTerm[side], chainTerm, step.phaseRate));
             }
         });
+    };
+
+    // The phase learner p, a (Eq. 46-48, E2) and the s history for its peak test. It reads
+    // the s of the step before; this step's s is the last exp of e.
+    const auto phaseLearner = [&]() GAITLAB_UNROLLED {
+        T p = rows.in<T>(c.p, i), a = rows.in<T>(c.a, i), startedNext = started,
+          resets = rows.in<T>(c.resets, i);
+        const T s = rows.in<T>(c.s, i), sPrev = rows.in<T>(c.sPrev, i);
+        phaseEstimatorStep(p, a, startedNext, resets, rows.in<T>(c.sPrev2, i), sPrev, s,
+                           step.clock);
+        rows.put(c.p, i, p);
+        rows.put(c.a, i, a);
+        rows.put(c.started, i, startedNext);
+        rows.put(c.resets, i, resets);
+        rows.put(c.sPrev, i, s);
+        rows.put(c.sPrev2, i, sPrev);
+    };
+
+    // Pair q after Horner step 3q, the phase learner after step 2.
+    static_assert(3 * (kPairs - 1) < kExpHornerSteps, "each pair needs a Horner step");
+    deterministicExps(e, [&](auto hornerStep) GAITLAB_UNROLLED {
+        unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED {
+            if constexpr (3 * q == hornerStep)
+                phaseWeightsOfPair(q);
+        });
+        if constexpr (hornerStep == 2)
+            phaseLearner();
     });
 
-    // The phase learner p, a (Eq. 46-48, E2) and the s history for its peak test.
-    T p = rows.in<T>(c.p, i), a = rows.in<T>(c.a, i), startedNext = started,
-      resets = rows.in<T>(c.resets, i);
-    const T s = rows.in<T>(c.s, i), sPrev = rows.in<T>(c.sPrev, i);
-    phaseEstimatorStep(p, a, startedNext, resets, rows.in<T>(c.sPrev2, i), sPrev, s, step.clock);
-    rows.put(c.p, i, p);
-    rows.put(c.a, i, a);
-    rows.put(c.started, i, startedNext);
-    rows.put(c.resets, i, resets);
+    // Weights on the limit cycle (Eq. 50), gated by "started" (E6); failed legs stay.
+    unrolled<kLegs>([&](auto l) GAITLAB_UNROLLED {
+        const T k = step.dt * (started * e[l]);
+        unrolled<4>([&](auto d) GAITLAB_UNROLLED {
+            const T w = rows.in<T>(B::wComponent(l, d), i);
+            rows.put(B::wComponent(l, d), i, cycleWeightStep(w, y[d], k));
+        });
+    });
     rows.put(c.s, i, e[kLegs]);
-    rows.put(c.sPrev, i, s);
-    rows.put(c.sPrev2, i, sPrev);
 }
 
 // One whole PLM step of lane i (T = double) or of lanes i to i + 7 (T = LanePack).
