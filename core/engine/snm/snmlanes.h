@@ -73,6 +73,23 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
     T w[kLegs][4];
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED { rows.in4(step.wRow[j], i, w[j]); });
 
+    // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28). Each
+    // leg's distance needs a sqrt and then a division. Leg a's is taken right after the pairs
+    // (a, b), so the sqrt and divide unit works on it while the adders and multipliers go on
+    // with the next pairs, where after all pairs it held up the legs' updates (AVX-512 kernel
+    // per block of 64 lanes, 4 / 6 / 8 legs: 514 -> 457, 1026 -> 950, 2194 -> 2131 ns).
+    T y[4];
+    rows.in4(kY, i, y);
+    T distance[kLegs], eps[kLegs], ratio[kLegs];
+    const auto legDistance = [&](auto j) GAITLAB_UNROLLED {
+        T t[4];
+        unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
+        // Squares are never -0, so starting the sum at the first one is exact.
+        distance[j] = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+        eps[j] = rows.in<T>(step.epsRow[j], i);
+        ratio[j] = distance[j] / eps[j];
+    };
+
     // Pairwise forces (Eq. 19-20): r_a^b pulls w_a towards w_b when they are further apart
     // than D_ab in the special norm, pushes it away when closer; r_b^a = -r_a^b.
     const auto pairForce = [&](auto a, auto b, T(&r)[4]) GAITLAB_UNROLLED {
@@ -91,6 +108,7 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
     };
     // Per pair: force_a += r, force_b -= r, pairs in order; per leg: r_a^b for all pairs
     // first, then each leg's sum over b = 0, 1, ... The order of each leg's terms is the same.
+    // The pairs (a, b) of one a, then leg a's distance.
     T pull[kSumPerLeg ? kPairs : 1][4];
     T force[kSumPerLeg ? 1 : kLegs][4];
     if constexpr (!kSumPerLeg)
@@ -112,6 +130,7 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
                 }
             }
         });
+        legDistance(a);
     });
     // The force on leg j.
     const auto forceOn = [&](auto j, T(&f)[4]) GAITLAB_UNROLLED {
@@ -130,23 +149,6 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         }
     };
 
-    // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28). Each
-    // leg's distance needs a sqrt and then a division: taken for all legs before any leg goes
-    // on, the divide unit works on them back to back instead of one leg's chain at a time
-    // (SNM kernel 8 % faster for six legs, 14 % for four, 3 % for eight).
-    T y[4];
-    rows.in4(kY, i, y);
-    T distance[kLegs], eps[kLegs], ratio[kLegs];
-    unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
-        T t[4];
-        unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
-        // Squares are never -0, so starting the sum at the first one is exact.
-        distance[j] = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
-    });
-    unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
-        eps[j] = rows.in<T>(step.epsRow[j], i);
-        ratio[j] = distance[j] / eps[j];
-    });
     // t = y - w_i again, the same operations: cheaper than keeping 4 x legs values live.
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
         T t[4];
