@@ -5,10 +5,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <memory>
 #include <numeric>
 #include <vector>
 
+#include "circular.h"
 #include "finitecheck.h"
+#include "learnerbatch.h"
 #include "matsuoka.h"
 #include "phaselearnerbatch.h"
 #include "plmkernel.h"
@@ -22,8 +26,9 @@ namespace {
 
 constexpr std::size_t kLanes = LaneBuffer::kBlockLanes;
 
-// Plausible values in every component of both buffers; the kernels have no branches, so the
-// time does not depend on them.
+// Plausible values in every component of both buffers. The kernels have no branches, but an
+// operation may take longer on some values (subnormals): the *Learned benchmarks run the same
+// kernels on the state of learners that have learned, to show that it does not.
 void fill(LaneBuffer &lanes, double low, double high)
 {
     SeededRandom random(5);
@@ -52,6 +57,54 @@ void perInstance(benchmark::State &state)
 {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kLanes));
     state.SetLabel(kernelPathName(pathOf(state)));
+}
+
+constexpr double kLearnedDphi = 2.0 * kPi / 3.0; // the transition gait
+constexpr std::int64_t kLearnedIterations = 20000;
+
+// Both buffers of a block of `method` learners after kLearnedIterations and one more (seeds
+// 1 to 64, defaults), lane by lane through instanceState(); `batch` is left after the second.
+LaneBuffer learnedLanes(Method method, const LegLayout &body, std::unique_ptr<LearnerBatch> &batch)
+{
+    batch = LearnerBatch::create(method, kLanes, Settings{}, body, GaitSpec{kLearnedDphi, kPi});
+    std::vector<std::uint64_t> seeds(kLanes);
+    std::iota(seeds.begin(), seeds.end(), 1);
+    batch->reset(seeds);
+    batch->run(kLearnedIterations);
+    const int legs = body.count();
+    const PlmComponents c(legs);
+    LaneBuffer lanes(method == Method::Plm ? c.count : LearnerBatch::sharedComponents(legs) + legs,
+                     kLanes);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t i = 0; i < kLanes; ++i) {
+            const LearnerState s = batch->instanceState(i);
+            for (int k = 0; k < kCpgDim; ++k) {
+                lanes.at(LearnerBatch::kY + k, i) = s.y[k];
+                for (int leg = 0; leg < legs; ++leg)
+                    lanes.at(LearnerBatch::wComponent(leg, k), i) = s.w[leg][k];
+            }
+            if (method == Method::Snm) {
+                for (int leg = 0; leg < legs; ++leg)
+                    lanes.at(snmEpsComponent(legs, leg), i) = s.eps[leg];
+                continue;
+            }
+            for (int leg = 0; leg < legs; ++leg)
+                lanes.at(c.m + leg, i) = s.m[leg];
+            for (int k = 0; k < kCpgDim; ++k)
+                lanes.at(c.wSig + k, i) = s.wSig[k];
+            lanes.at(c.epsSig, i) = s.epsSig;
+            lanes.at(c.p, i) = s.p;
+            lanes.at(c.a, i) = s.a;
+            lanes.at(c.started, i) = s.started ? 1.0 : 0.0;
+            lanes.at(c.resets, i) = static_cast<double>(s.resets);
+            lanes.at(c.s, i) = s.s;
+            lanes.at(c.sPrev, i) = s.sPrev;
+            lanes.at(c.sPrev2, i) = s.sPrev2;
+        }
+        lanes.commit();
+        batch->step();
+    }
+    return lanes;
 }
 
 void Cpg(benchmark::State &state)
@@ -92,6 +145,23 @@ void PlmKernel(benchmark::State &state)
     perInstance(state);
 }
 
+void PlmKernelLearned(benchmark::State &state)
+{
+    if (skipUnsupported(state))
+        return;
+    const LegLayout legs = LegLayout::symmetric(static_cast<int>(state.range(0)));
+    std::unique_ptr<LearnerBatch> batch;
+    LaneBuffer lanes = learnedLanes(Method::Plm, legs, batch);
+    const PhaseCouplings couplings = phaseCouplings(legs, GaitSpec{kLearnedDphi, kPi}, LegMask{});
+    const PlmStepInput input{&batch->settings(), &couplings, LegMask{}, batch->time()};
+    const PlmBlockKernel kernel = plmBlockKernel(legs.pairs(), pathOf(state));
+    for (auto _ : state) {
+        kernel(input, BlockRows(lanes, 0), kLanes);
+        benchmark::ClobberMemory();
+    }
+    perInstance(state);
+}
+
 void SnmKernel(benchmark::State &state)
 {
     if (skipUnsupported(state))
@@ -124,6 +194,42 @@ void SnmKernel(benchmark::State &state)
     perInstance(state);
 }
 
+void SnmKernelLearned(benchmark::State &state)
+{
+    if (skipUnsupported(state))
+        return;
+    const LegLayout body = LegLayout::symmetric(static_cast<int>(state.range(0)));
+    const int legs = body.count();
+    std::unique_ptr<LearnerBatch> batch;
+    LaneBuffer lanes = learnedLanes(Method::Snm, body, batch);
+    const Settings &settings = batch->settings();
+    SnmStepInput input{};
+    const Eigen::Matrix4d g = SpecialNorm::fromCpg(settings).metric();
+    for (int r = 0; r < kCpgDim; ++r)
+        for (int k = 0; k < kCpgDim; ++k)
+            input.g[r][k] = g(r, k);
+    input.share = 1.0 / legs;
+    input.rate = settings.dt * learningRate(batch->time(), settings);
+    input.dt = settings.dt;
+    input.vicinity = VicinityParameters::from(settings);
+    input.workingLegs = legs;
+    input.allLegs = true;
+    const std::array<double, kMaxLegs> phase = targetPhases(body, GaitSpec{kLearnedDphi, kPi});
+    int pair = 0;
+    for (int leg = 0; leg < legs; ++leg) {
+        input.wRow[leg] = LearnerBatch::wComponent(leg, 0);
+        input.epsRow[leg] = snmEpsComponent(legs, leg);
+        for (int other = leg + 1; other < legs; ++other)
+            input.target[pair++] = chordDistance(std::fabs(phase[leg] - phase[other]));
+    }
+    const SnmBlockKernel kernel = snmBlockKernel(legs, input.allLegs, pathOf(state));
+    for (auto _ : state) {
+        kernel(input, BlockRows(lanes, 0), kLanes);
+        benchmark::ClobberMemory();
+    }
+    perInstance(state);
+}
+
 void FiniteCheck(benchmark::State &state)
 {
     // The PLM's component count for the body: the larger of the two methods.
@@ -148,6 +254,8 @@ void kernelArguments(benchmark::internal::Benchmark *b)
 BENCHMARK(Cpg);
 BENCHMARK(PlmKernel)->Apply(kernelArguments);
 BENCHMARK(SnmKernel)->Apply(kernelArguments);
+BENCHMARK(PlmKernelLearned)->Apply(kernelArguments);
+BENCHMARK(SnmKernelLearned)->Apply(kernelArguments);
 BENCHMARK(FiniteCheck)->ArgName("pairs")->Arg(2)->Arg(3)->Arg(4);
 
 BENCHMARK_MAIN();
