@@ -74,18 +74,24 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED { rows.in4(step.wRow[j], i, w[j]); });
 
     // Attraction to y inside the vicinity, blended with the pair forces (Eq. 27-28). Each
-    // leg's distance needs a sqrt and then a division. Leg a's is taken right after the pairs
-    // (a, b), so the sqrt and divide unit works on it while the adders and multipliers go on
-    // with the next pairs, where after all pairs it held up the legs' updates (AVX-512 kernel
-    // per block of 64 lanes, 4 / 6 / 8 legs: 514 -> 457, 1026 -> 950, 2194 -> 2131 ns).
-    T y[4];
-    rows.in4(kY, i, y);
-    T distance[kLegs], eps[kLegs], ratio[kLegs];
-    const auto legDistance = [&](auto j) GAITLAB_UNROLLED {
+    // leg's distance needs a sqrt and then a division, for the sqrt and divide unit. Two
+    // places for them, chosen by the whole step (gaitlab-cli bench, N = 64, ns per
+    // instance-step), since the kernel alone favoured the first for six legs as well:
+    // - leg a's right after its pairs (a, b), while the adders go on with the next pairs: four
+    //   legs 9.0 -> 8.3, eight 36.3 -> 32.0 against the second;
+    // - every leg's sqrt after all pairs, then every division, back to back: six legs 17.2,
+    //   against 18.9 with the first.
+    constexpr bool kDistanceAfterItsPairs = kLegs != 6;
+    T y[4], distance[kLegs], eps[kLegs], ratio[kLegs];
+    if constexpr (kDistanceAfterItsPairs)
+        rows.in4(kY, i, y);
+    const auto distanceOf = [&](auto j) GAITLAB_UNROLLED {
         T t[4];
         unrolled<4>([&](auto k) GAITLAB_UNROLLED { t[k] = y[k] - w[j][k]; });
         // Squares are never -0, so starting the sum at the first one is exact.
         distance[j] = sqrtOf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+    };
+    const auto ratioOf = [&](auto j) GAITLAB_UNROLLED {
         eps[j] = rows.in<T>(step.epsRow[j], i);
         ratio[j] = distance[j] / eps[j];
     };
@@ -108,7 +114,6 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
     };
     // Per pair: force_a += r, force_b -= r, pairs in order; per leg: r_a^b for all pairs
     // first, then each leg's sum over b = 0, 1, ... The order of each leg's terms is the same.
-    // The pairs (a, b) of one a, then leg a's distance.
     T pull[kSumPerLeg ? kPairs : 1][4];
     T force[kSumPerLeg ? 1 : kLegs][4];
     if constexpr (!kSumPerLeg)
@@ -130,7 +135,10 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
                 }
             }
         });
-        legDistance(a);
+        if constexpr (kDistanceAfterItsPairs) {
+            distanceOf(a);
+            ratioOf(a);
+        }
     });
     // The force on leg j.
     const auto forceOn = [&](auto j, T(&f)[4]) GAITLAB_UNROLLED {
@@ -149,6 +157,11 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
         }
     };
 
+    if constexpr (!kDistanceAfterItsPairs) {
+        rows.in4(kY, i, y);
+        unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED { distanceOf(j); });
+        unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED { ratioOf(j); });
+    }
     // t = y - w_i again, the same operations: cheaper than keeping 4 x legs values live.
     unrolled<kLegs>([&](auto j) GAITLAB_UNROLLED {
         T t[4];
