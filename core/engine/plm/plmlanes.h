@@ -128,11 +128,13 @@ GAITLAB_LANE_INLINE void plmLegExponents(const PlmStep<kPairs, kWholeBody> &step
 
 // The rest of the step: the exps of e (the legs' and s), the weights on the limit cycle, the
 // weights within the phase and the phase learner. Only the weights on the limit cycle need the
-// exps; the weights within the phase and the phase learner read only the lane's state, so they
-// are placed between the exps' Horner steps (deterministicExps' `between`): their operations
-// then fill the cycles in which the exp chains wait, where after the exps they waited behind
-// them (AVX-512 kernel per block of 64 lanes, 4 / 6 / 8 legs: 522 -> 456, 659 -> 610,
-// 835 -> 791 ns; which steps the parts go to moved it by no more than the noise).
+// exps; the weights within the phase and the phase learner read only the lane's state. For six
+// legs they are placed between the exps' Horner steps (deterministicExps' `between`), where
+// their operations fill the cycles in which the exp chains wait: gaitlab-cli bench, N = 64,
+// 11.7 -> 11.0 ns per instance-step (AVX-512 kernel per block 659 -> 610 ns; which steps the
+// parts go to moved it by no more than the noise). For four and eight legs the kernel alone got
+// faster that way too (522 -> 456, 835 -> 791 ns) but the whole step 2-3 % slower, so they
+// keep them after the exps.
 template <typename T, int kPairs, bool kWholeBody>
 GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, BlockRows rows,
                                     std::size_t i, T (&e)[2 * kPairs + 1])
@@ -193,14 +195,17 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, Blo
     };
 
     // Pair q after Horner step 3q, the phase learner after step 2.
+    constexpr bool kBetweenExps = kPairs == 3;
     static_assert(3 * (kPairs - 1) < kExpHornerSteps, "each pair needs a Horner step");
     deterministicExps(e, [&](auto hornerStep) GAITLAB_UNROLLED {
-        unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED {
-            if constexpr (3 * q == hornerStep)
-                phaseWeightsOfPair(q);
-        });
-        if constexpr (hornerStep == 2)
-            phaseLearner();
+        if constexpr (kBetweenExps) {
+            unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED {
+                if constexpr (3 * q == hornerStep)
+                    phaseWeightsOfPair(q);
+            });
+            if constexpr (hornerStep == 2)
+                phaseLearner();
+        }
     });
 
     // Weights on the limit cycle (Eq. 50), gated by "started" (E6); failed legs stay.
@@ -211,6 +216,10 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, Blo
             rows.put(B::wComponent(l, d), i, cycleWeightStep(w, y[d], k));
         });
     });
+    if constexpr (!kBetweenExps) {
+        unrolled<kPairs>([&](auto q) GAITLAB_UNROLLED { phaseWeightsOfPair(q); });
+        phaseLearner();
+    }
     rows.put(c.s, i, e[kLegs]);
 }
 
