@@ -162,6 +162,28 @@ void PlmKernelLearned(benchmark::State &state)
     perInstance(state);
 }
 
+// An SNM step's input for a whole body of `legs` legs at `settings`, with the rows of
+// LearnerBatch and its SNM (targets left to the caller).
+SnmStepInput snmInput(const Settings &settings, int legs, double rate)
+{
+    SnmStepInput input{};
+    const Eigen::Matrix4d g = SpecialNorm::fromCpg(settings).metric();
+    for (int r = 0; r < kCpgDim; ++r)
+        for (int k = 0; k < kCpgDim; ++k)
+            input.g[r][k] = g(r, k);
+    input.share = 1.0 / legs;
+    input.rate = rate;
+    input.dt = settings.dt;
+    input.vicinity = VicinityParameters::from(settings);
+    input.workingLegs = legs;
+    input.allLegs = true;
+    for (int leg = 0; leg < legs; ++leg) {
+        input.wRow[leg] = LearnerBatch::wComponent(leg, 0);
+        input.epsRow[leg] = snmEpsComponent(legs, leg);
+    }
+    return input;
+}
+
 void SnmKernel(benchmark::State &state)
 {
     if (skipUnsupported(state))
@@ -170,21 +192,7 @@ void SnmKernel(benchmark::State &state)
     LaneBuffer lanes(kCpgDim + legs * kCpgDim + legs, kLanes);
     fill(lanes, 0.05, 0.5);
     const Settings settings;
-    SnmStepInput input{};
-    const Eigen::Matrix4d g = SpecialNorm::fromCpg(settings).metric();
-    for (int r = 0; r < kCpgDim; ++r)
-        for (int k = 0; k < kCpgDim; ++k)
-            input.g[r][k] = g(r, k);
-    input.share = 1.0 / legs;
-    input.rate = settings.dt * 0.5;
-    input.dt = settings.dt;
-    input.vicinity = VicinityParameters::from(settings);
-    input.workingLegs = legs;
-    input.allLegs = true;
-    for (int leg = 0; leg < legs; ++leg) {
-        input.wRow[leg] = kCpgDim + leg * kCpgDim;
-        input.epsRow[leg] = kCpgDim + legs * kCpgDim + leg;
-    }
+    SnmStepInput input = snmInput(settings, legs, settings.dt * 0.5);
     input.target.fill(1.0);
     const SnmBlockKernel kernel = snmBlockKernel(legs, input.allLegs, pathOf(state));
     for (auto _ : state) {
@@ -203,22 +211,11 @@ void SnmKernelLearned(benchmark::State &state)
     std::unique_ptr<LearnerBatch> batch;
     LaneBuffer lanes = learnedLanes(Method::Snm, body, batch);
     const Settings &settings = batch->settings();
-    SnmStepInput input{};
-    const Eigen::Matrix4d g = SpecialNorm::fromCpg(settings).metric();
-    for (int r = 0; r < kCpgDim; ++r)
-        for (int k = 0; k < kCpgDim; ++k)
-            input.g[r][k] = g(r, k);
-    input.share = 1.0 / legs;
-    input.rate = settings.dt * learningRate(batch->time(), settings);
-    input.dt = settings.dt;
-    input.vicinity = VicinityParameters::from(settings);
-    input.workingLegs = legs;
-    input.allLegs = true;
+    SnmStepInput input =
+        snmInput(settings, legs, settings.dt * learningRate(batch->time(), settings));
     const std::array<double, kMaxLegs> phase = targetPhases(body, GaitSpec{kLearnedDphi, kPi});
     int pair = 0;
     for (int leg = 0; leg < legs; ++leg) {
-        input.wRow[leg] = LearnerBatch::wComponent(leg, 0);
-        input.epsRow[leg] = snmEpsComponent(legs, leg);
         for (int other = leg + 1; other < legs; ++other)
             input.target[pair++] = chordDistance(std::fabs(phase[leg] - phase[other]));
     }
