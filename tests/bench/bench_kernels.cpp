@@ -6,19 +6,18 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
 #include <numeric>
 #include <vector>
 
 #include "circular.h"
 #include "finitecheck.h"
-#include "learnerbatch.h"
 #include "matsuoka.h"
 #include "phaselearnerbatch.h"
 #include "plmkernel.h"
 #include "seededrandom.h"
 #include "snmkernel.h"
 #include "specialnorm.h"
+#include "specialnormlearnerbatch.h"
 
 using namespace gaitlab;
 
@@ -62,50 +61,22 @@ void perInstance(benchmark::State &state)
 constexpr double kLearnedDphi = 2.0 * kPi / 3.0; // the transition gait
 constexpr std::int64_t kLearnedIterations = 20000;
 
-// Both buffers of a block of `method` learners after kLearnedIterations and one more (seeds
-// 1 to 64, defaults), lane by lane through instanceState(); `batch` is left after the second.
-LaneBuffer learnedLanes(Method method, const LegLayout &body, std::unique_ptr<LearnerBatch> &batch)
+// A block of learners (seeds 1 to 64, defaults, the transition gait) after
+// kLearnedIterations, with its lanes in reach: a kernel timed on them runs on learned state.
+template <typename Batch> class LearnedBlock : public Batch
 {
-    batch = LearnerBatch::create(method, kLanes, Settings{}, body, GaitSpec{kLearnedDphi, kPi});
-    std::vector<std::uint64_t> seeds(kLanes);
-    std::iota(seeds.begin(), seeds.end(), 1);
-    batch->reset(seeds);
-    batch->run(kLearnedIterations);
-    const int legs = body.count();
-    const PlmComponents c(legs);
-    LaneBuffer lanes(method == Method::Plm ? c.count : LearnerBatch::sharedComponents(legs) + legs,
-                     kLanes);
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t i = 0; i < kLanes; ++i) {
-            const LearnerState s = batch->instanceState(i);
-            for (int k = 0; k < kCpgDim; ++k) {
-                lanes.at(LearnerBatch::kY + k, i) = s.y[k];
-                for (int leg = 0; leg < legs; ++leg)
-                    lanes.at(LearnerBatch::wComponent(leg, k), i) = s.w[leg][k];
-            }
-            if (method == Method::Snm) {
-                for (int leg = 0; leg < legs; ++leg)
-                    lanes.at(snmEpsComponent(legs, leg), i) = s.eps[leg];
-                continue;
-            }
-            for (int leg = 0; leg < legs; ++leg)
-                lanes.at(c.m + leg, i) = s.m[leg];
-            for (int k = 0; k < kCpgDim; ++k)
-                lanes.at(c.wSig + k, i) = s.wSig[k];
-            lanes.at(c.epsSig, i) = s.epsSig;
-            lanes.at(c.p, i) = s.p;
-            lanes.at(c.a, i) = s.a;
-            lanes.at(c.started, i) = s.started ? 1.0 : 0.0;
-            lanes.at(c.resets, i) = static_cast<double>(s.resets);
-            lanes.at(c.s, i) = s.s;
-            lanes.at(c.sPrev, i) = s.sPrev;
-            lanes.at(c.sPrev2, i) = s.sPrev2;
-        }
-        lanes.commit();
-        batch->step();
+public:
+    explicit LearnedBlock(const LegLayout &body)
+        : Batch(kLanes, Settings{}, body, GaitSpec{kLearnedDphi, kPi})
+    {
+        std::vector<std::uint64_t> seeds(kLanes);
+        std::iota(seeds.begin(), seeds.end(), 1);
+        this->reset(seeds);
+        this->run(kLearnedIterations);
     }
-    return lanes;
-}
+
+    LaneBuffer &lanes() { return this->m_lanes; }
+};
 
 void Cpg(benchmark::State &state)
 {
@@ -150,13 +121,12 @@ void PlmKernelLearned(benchmark::State &state)
     if (skipUnsupported(state))
         return;
     const LegLayout legs = LegLayout::symmetric(static_cast<int>(state.range(0)));
-    std::unique_ptr<LearnerBatch> batch;
-    LaneBuffer lanes = learnedLanes(Method::Plm, legs, batch);
-    const PhaseCouplings couplings = phaseCouplings(legs, GaitSpec{kLearnedDphi, kPi}, LegMask{});
-    const PlmStepInput input{&batch->settings(), &couplings, LegMask{}, batch->time()};
+    LearnedBlock<PhaseLearnerBatch> batch(legs);
+    const PhaseCouplings couplings = phaseCouplings(legs, batch.gait(), LegMask{});
+    const PlmStepInput input{&batch.settings(), &couplings, LegMask{}, batch.time()};
     const PlmBlockKernel kernel = plmBlockKernel(legs.pairs(), pathOf(state));
     for (auto _ : state) {
-        kernel(input, BlockRows(lanes, 0), kLanes);
+        kernel(input, BlockRows(batch.lanes(), 0), kLanes);
         benchmark::ClobberMemory();
     }
     perInstance(state);
@@ -208,12 +178,11 @@ void SnmKernelLearned(benchmark::State &state)
         return;
     const LegLayout body = LegLayout::symmetric(static_cast<int>(state.range(0)));
     const int legs = body.count();
-    std::unique_ptr<LearnerBatch> batch;
-    LaneBuffer lanes = learnedLanes(Method::Snm, body, batch);
-    const Settings &settings = batch->settings();
+    LearnedBlock<SpecialNormLearnerBatch> batch(body);
+    const Settings &settings = batch.settings();
     SnmStepInput input =
-        snmInput(settings, legs, settings.dt * learningRate(batch->time(), settings));
-    const std::array<double, kMaxLegs> phase = targetPhases(body, GaitSpec{kLearnedDphi, kPi});
+        snmInput(settings, legs, settings.dt * learningRate(batch.time(), settings));
+    const std::array<double, kMaxLegs> phase = targetPhases(body, batch.gait());
     int pair = 0;
     for (int leg = 0; leg < legs; ++leg) {
         for (int other = leg + 1; other < legs; ++other)
@@ -221,7 +190,7 @@ void SnmKernelLearned(benchmark::State &state)
     }
     const SnmBlockKernel kernel = snmBlockKernel(legs, input.allLegs, pathOf(state));
     for (auto _ : state) {
-        kernel(input, BlockRows(lanes, 0), kLanes);
+        kernel(input, BlockRows(batch.lanes(), 0), kLanes);
         benchmark::ClobberMemory();
     }
     perInstance(state);

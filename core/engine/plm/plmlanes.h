@@ -194,7 +194,7 @@ GAITLAB_LANE_INLINE void plmLegPart(const PlmStep<kPairs, kWholeBody> &step, Blo
         rows.put(c.sPrev2, i, sPrev);
     };
 
-    // Pair q after Horner step 3q, the phase learner after step 2.
+    // Six legs: pair q after Horner step 3q, the phase learner after step 2.
     constexpr bool kBetweenExps = kPairs == 3;
     static_assert(3 * (kPairs - 1) < kExpHornerSteps, "each pair needs a Horner step");
     deterministicExps(e, [&](auto hornerStep) GAITLAB_UNROLLED {

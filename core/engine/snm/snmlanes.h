@@ -78,9 +78,10 @@ GAITLAB_LANE_INLINE void stepSnmLanes(const SnmStep<kLegs, kAllLegs> &step, Bloc
     // places for them, chosen by the whole step (gaitlab-cli bench, N = 64, ns per
     // instance-step), since the kernel alone favoured the first for six legs as well:
     // - leg a's right after its pairs (a, b), while the adders go on with the next pairs: four
-    //   legs 9.0 -> 8.3, eight 36.3 -> 32.0 against the second;
+    //   legs 9.0 -> 8.3, eight 36.3 -> 32.0 against the second; every count but six takes it;
     // - every leg's sqrt after all pairs, then every division, back to back: six legs 17.2,
-    //   against 18.9 with the first.
+    //   against 18.9 with the first. y is loaded where the distances start, as before, so this
+    //   is instruction for instruction the six-leg kernel that was measured.
     constexpr bool kDistanceAfterItsPairs = kLegs != 6;
     T y[4], distance[kLegs], eps[kLegs], ratio[kLegs];
     if constexpr (kDistanceAfterItsPairs)
